@@ -1,0 +1,63 @@
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "thicket/framework/linear_algebra.hpp"
+#include "thicket/framework/sink.hpp"
+
+namespace thicket {
+
+// The run's output file. Layout (docs/output-format.md):
+//   /            attributes: format, thicket_version, git_commit, seed, status
+//   /scene       the resolved scene as YAML text
+//   /observers/<name>/...   one group per observer (strain, step, time axes + its series)
+//   /final/      the final configuration (id, position, diameter, velocity, ...)
+// Written with the oldest HDF5 file format so a process killed between flushes leaves a
+// file that h5py can open with everything up to the last flush.
+class Hdf5Output {
+ public:
+  enum class Mode { create_new, overwrite };
+  // Throws std::runtime_error if the file exists and mode is create_new, or cannot be created.
+  Hdf5Output(const std::string& path, Mode mode);
+  ~Hdf5Output();
+  Hdf5Output(const Hdf5Output&) = delete;
+  Hdf5Output& operator=(const Hdf5Output&) = delete;
+
+  [[nodiscard]] Sink& root();
+  void flush();
+  [[nodiscard]] const std::string& path() const { return path_; }
+
+ private:
+  struct File;
+  std::string path_;
+  std::unique_ptr<File> file_;
+};
+
+// Reading back what a run wrote (a restart from /final/, the graph command, tests).
+class Hdf5Input {
+ public:
+  explicit Hdf5Input(const std::string& path);  // throws std::runtime_error naming the file
+  ~Hdf5Input();
+  Hdf5Input(const Hdf5Input&) = delete;
+  Hdf5Input& operator=(const Hdf5Input&) = delete;
+
+  [[nodiscard]] bool exists(const std::string& object_path) const;
+  // Reads a dataset of any real or integer type, converting; shape returned through `shape`.
+  [[nodiscard]] std::vector<double> read_reals(const std::string& dataset,
+                                               std::vector<std::size_t>* shape = nullptr) const;
+  [[nodiscard]] std::vector<std::int64_t> read_integers(const std::string& dataset,
+                                                        std::vector<std::size_t>* shape = nullptr) const;
+  [[nodiscard]] std::vector<Vec3> read_vectors(const std::string& dataset) const;  // N x 3
+  [[nodiscard]] std::string read_text(const std::string& dataset) const;
+  [[nodiscard]] std::string attribute_text(const std::string& object_path, const std::string& name) const;
+  [[nodiscard]] double attribute_real(const std::string& object_path, const std::string& name) const;
+
+ private:
+  struct File;
+  std::string path_;
+  std::unique_ptr<File> file_;
+};
+
+}  // namespace thicket

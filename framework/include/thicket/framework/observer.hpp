@@ -1,0 +1,41 @@
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "thicket/framework/needs.hpp"
+#include "thicket/framework/settings.hpp"
+#include "thicket/framework/snapshot.hpp"
+#include "thicket/framework/sink.hpp"
+#include "thicket/framework/summary.hpp"
+
+namespace thicket {
+
+// Facts about the run an observer may need once, before the first snapshot.
+struct RunInfo {
+  const Settings* scene = nullptr;  // the whole validated scene (e.g. forces.contact.friction)
+  std::size_t particle_count = 0;
+  double timestep = 0.0;
+  double shear_rate = 0.0;
+  std::uint64_t seed = 0;
+};
+
+// Turns snapshots into measurements. An observer only reads: it gets a const view, writes to
+// its own sink group (/observers/<name>/), and cannot change the trajectory.
+class Observer {
+ public:
+  virtual ~Observer() = default;
+  Observer() = default;
+  Observer(const Observer&) = delete;
+  Observer& operator=(const Observer&) = delete;
+
+  // The snapshot data this observer reads; the physics module fills only what due observers need.
+  [[nodiscard]] virtual Needs needs() const = 0;
+  virtual void begin_run(const RunInfo& run, Sink& sink) { (void)run; (void)sink; }
+  virtual void observe(const SnapshotView& snapshot, Sink& sink) = 0;
+  // Write averages to the sink and to the summary under `summary_prefix` (the observer's name).
+  virtual void end_run(Sink& sink, Summary& summary, const std::string& summary_prefix) {
+    (void)sink; (void)summary; (void)summary_prefix;
+  }
+};
+
+}  // namespace thicket

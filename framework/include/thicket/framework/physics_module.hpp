@@ -1,0 +1,38 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "thicket/framework/clock.hpp"
+#include "thicket/framework/needs.hpp"
+#include "thicket/framework/sink.hpp"
+#include "thicket/framework/snapshot.hpp"
+
+namespace thicket {
+
+// The simulated system and how it advances. It knows nothing of observers or triggers.
+class PhysicsModule {
+ public:
+  virtual ~PhysicsModule() = default;
+  PhysicsModule() = default;
+  PhysicsModule(const PhysicsModule&) = delete;
+  PhysicsModule& operator=(const PhysicsModule&) = delete;
+
+  [[nodiscard]] virtual const Clock& clock() const = 0;
+  [[nodiscard]] virtual double timestep() const = 0;
+  [[nodiscard]] virtual double shear_rate() const = 0;
+  [[nodiscard]] virtual std::size_t particle_count() const = 0;
+
+  // Advance exactly `steps` steps; throws SimulationError when the state blows up.
+  virtual void advance(std::int64_t steps) = 0;
+  // A view holding at least `needs`. Building it must not change the trajectory. Valid until
+  // the next call of advance() or snapshot().
+  [[nodiscard]] virtual const SnapshotView& snapshot(Needs needs) = 0;
+  // The state a later run can start from (/final/: id, position, diameter, velocity, ...).
+  virtual void write_state(Sink& group) const = 0;
+  // Facts to report before the run and in the summary (e.g. {"timestep.limit", "contact time"}).
+  [[nodiscard]] virtual std::vector<std::pair<std::string, std::string>> facts() const = 0;
+};
+
+}  // namespace thicket

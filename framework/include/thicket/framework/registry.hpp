@@ -1,0 +1,66 @@
+#pragma once
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "thicket/framework/observer.hpp"
+#include "thicket/framework/parameter_schema.hpp"
+#include "thicket/framework/physics_module.hpp"
+#include "thicket/framework/settings.hpp"
+
+namespace thicket {
+
+// A named, documented component with its declared parameters.
+struct ComponentInfo {
+  std::string name;
+  std::string doc;
+  std::shared_ptr<const ParameterSchema> schema;
+};
+
+using ObserverFactory = std::function<std::unique_ptr<Observer>(const Settings& params)>;
+// Builds the physics module from the whole validated scene (and its seed).
+using PhysicsFactory = std::function<std::unique_ptr<PhysicsModule>(const Settings& scene)>;
+// Checks a validated scene for combinations its keys cannot see alone (a strain trigger
+// without flow, a packing denser than the generator can make); throws ConfigError.
+using SceneCheck = std::function<void(const Settings& scene)>;
+
+// What this run can build, owned by the run (no global self-registration). Built-ins are
+// added by explicit calls (thicket::physics::register_components, ...), plugins by their entry.
+class Registry {
+ public:
+  // Top-level scene keys declared by the physics module (particles, box, volume_fraction, ...).
+  void add_scene_parameter(ParameterSpec spec);
+  void add_force_term(ComponentInfo info);
+  void add_observer(ComponentInfo info, ObserverFactory factory);
+  void set_physics(PhysicsFactory factory);
+  void add_scene_check(SceneCheck check);
+
+  [[nodiscard]] const std::vector<ParameterSpec>& scene_parameters() const { return scene_parameters_; }
+  [[nodiscard]] const std::vector<ComponentInfo>& force_terms() const { return force_terms_; }
+  [[nodiscard]] std::vector<ComponentInfo> observers() const;
+  [[nodiscard]] bool has_observer(const std::string& type) const;
+  // The observer's schema including the common keys (type, name, every, at, after).
+  [[nodiscard]] std::shared_ptr<const ParameterSchema> observer_schema(const std::string& type) const;
+  [[nodiscard]] std::unique_ptr<Observer> make_observer(const std::string& type, const Settings& params) const;
+  [[nodiscard]] std::unique_ptr<PhysicsModule> make_physics(const Settings& scene) const;
+  void check_scene(const Settings& scene) const;
+
+  // The keys every observer entry accepts, declared once.
+  [[nodiscard]] static std::shared_ptr<const ParameterSchema> trigger_schema();
+
+ private:
+  struct ObserverEntry {
+    ComponentInfo info;
+    std::shared_ptr<const ParameterSchema> full_schema;
+    ObserverFactory factory;
+  };
+  std::vector<ParameterSpec> scene_parameters_;
+  std::vector<ComponentInfo> force_terms_;
+  std::map<std::string, ObserverEntry> observers_;
+  PhysicsFactory physics_;
+  std::vector<SceneCheck> scene_checks_;
+};
+
+}  // namespace thicket

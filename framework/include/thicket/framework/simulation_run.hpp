@@ -1,0 +1,60 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "thicket/framework/physics_module.hpp"
+#include "thicket/framework/progress.hpp"
+#include "thicket/framework/registry.hpp"
+#include "thicket/framework/scene.hpp"
+#include "thicket/framework/scheduler.hpp"
+#include "thicket/framework/summary.hpp"
+
+namespace thicket {
+
+struct RunOptions {
+  std::string output_path;  // resolved by the caller (-o, output.file, or <scene stem>.h5)
+  bool overwrite = false;
+};
+
+struct RunReport {
+  RunOutcome outcome;
+  Summary summary;
+};
+
+// The trigger an observer entry of the scene asks for: (every | at) and after its warm-up.
+[[nodiscard]] TriggerPtr observer_trigger(const Settings& entry);
+
+// The scene's flow.shear_rate (0 when the physics declares no flow section).
+[[nodiscard]] double scene_shear_rate(const Settings& scene);
+
+// Checks the scene keys that depend on each other across components: a strain-based trigger
+// or run length needs flow, and the output file may be written.
+void check_run_settings(const Settings& scene, const RunOptions& options);
+
+// One run of a validated scene. Construction does all the preparation that can fail on bad
+// input (building the physics, the packing and the observers); only execute() creates the
+// output file, so a scene that fails here leaves nothing behind.
+class SimulationRun {
+ public:
+  SimulationRun(const Scene& scene, const Registry& registry, RunOptions options);
+  ~SimulationRun();
+
+  [[nodiscard]] const PhysicsModule& physics() const { return *physics_; }
+  [[nodiscard]] std::size_t observer_count() const { return observers_.size(); }
+  [[nodiscard]] RunLength length() const { return length_; }
+  [[nodiscard]] double end_strain() const;
+
+  RunReport execute(ProgressReporter* progress);
+
+ private:
+  const Scene& scene_;
+  RunOptions options_;
+  std::unique_ptr<PhysicsModule> physics_;
+  std::vector<ScheduledObserver> observers_;
+  RunLength length_;
+  std::uint64_t seed_ = 0;
+};
+
+}  // namespace thicket

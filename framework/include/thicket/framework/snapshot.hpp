@@ -1,0 +1,71 @@
+#pragma once
+#include <array>
+#include <cstdint>
+#include <span>
+
+#include "thicket/framework/clock.hpp"
+#include "thicket/framework/linear_algebra.hpp"
+#include "thicket/framework/needs.hpp"
+
+namespace thicket {
+
+// Contact states as the paper counts them: no friction active (CLM below threshold or mu = 0),
+// friction active and below the Coulomb cap, friction at the Coulomb cap (mobilized).
+enum class ContactState : std::uint8_t { frictionless = 0, sticking = 1, sliding = 2 };
+
+// One contact (gap h < 0) between particles i < j, as seen by observers.
+struct ContactRecord {
+  std::uint32_t i = 0;             // indices into the snapshot's particle arrays
+  std::uint32_t j = 0;
+  Vec3 branch = Vec3::Zero();      // r_ij = x_j - x_i through the Lees-Edwards minimum image
+  // Which periodic image of j the branch vector points to: x_j + sum_k image[k] L_k (plus the
+  // Lees-Edwards x shift image[1] * Delta) - x_i = branch. Needed to detect wrapping cycles.
+  std::array<std::int32_t, 3> image{0, 0, 0};
+  double overlap = 0.0;            // delta = -h > 0
+  double normal_contact = 0.0;     // |F^C_n|, positive when repulsive
+  double normal_lubrication = 0.0; // lubrication force along -n on i, positive when repulsive
+  Vec3 tangential = Vec3::Zero();  // F^C_t acting on i
+  ContactState state = ContactState::frictionless;
+
+  [[nodiscard]] double normal_total() const { return normal_contact + normal_lubrication; }
+};
+
+// The stress tensor (units eta_f * gdot when divided by the viscosity and rate) split into parts.
+struct StressParts {
+  Mat3 contact = Mat3::Zero();
+  Mat3 lubrication = Mat3::Zero();
+  Mat3 stresslet = Mat3::Zero();
+  Mat3 solvent = Mat3::Zero();
+  Mat3 kinetic = Mat3::Zero();
+  [[nodiscard]] Mat3 total() const { return contact + lubrication + stresslet + solvent + kinetic; }
+};
+
+// The periodic Lees-Edwards box: flow x, gradient y, vorticity z.
+struct BoxView {
+  Vec3 size = Vec3::Ones();
+  double shear_offset = 0.0;  // Delta(t) = gdot L_y t mod L_x
+  double shear_rate = 0.0;
+  [[nodiscard]] double volume() const { return size.x() * size.y() * size.z(); }
+};
+
+// A read-only view of the physics state at one event. It is valid only during the observer
+// callbacks of that event; arrays not covered by `provided` are empty.
+struct SnapshotView {
+  Clock clock;
+  Needs provided;
+  BoxView box;
+  double timestep = 0.0;
+  double fluid_viscosity = 1.0;
+  std::span<const std::uint64_t> ids;
+  std::span<const double> radii;
+  std::span<const std::uint8_t> species;  // 0 = smallest diameter, 1 = next, ...
+  std::span<const Vec3> positions;
+  std::span<const Vec3> velocities;
+  std::span<const Vec3> angular_velocities;
+  std::span<const ContactRecord> contacts;
+  const StressParts* stress = nullptr;
+
+  [[nodiscard]] std::size_t particle_count() const { return ids.size(); }
+};
+
+}  // namespace thicket

@@ -1,0 +1,27 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per library folder; each test file sits beside the concept it tests.
+function(thicket_add_test_folder folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(target thicket_tests_${folder})
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE ${ARGN} GTest::gtest_main thicket_warnings)
+  target_compile_definitions(${target} PRIVATE
+    THICKET_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    THICKET_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    THICKET_CLI="$<TARGET_FILE:thicket>")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${folder})
+endfunction()
+
+thicket_add_test_folder(framework thicket::framework HDF5::HDF5)
+thicket_add_test_folder(physics thicket::physics)
+thicket_add_test_folder(graphs thicket::graphs)
+thicket_add_test_folder(observers thicket::observers thicket::physics)
+thicket_add_test_folder(app thicket::app thicket::physics thicket::observers HDF5::HDF5)
+
+# Script-driven tests (real command-line runs) live in tests/cli/.
+add_subdirectory(cli)

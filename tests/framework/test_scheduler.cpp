@@ -1,0 +1,135 @@
+#include "thicket/framework/scheduler.hpp"
+
+#include <gtest/gtest.h>
+
+#include "thicket/framework/memory_sink.hpp"
+#include "thicket/framework/simulation_error.hpp"
+
+namespace thicket {
+namespace {
+
+// A physics module that only counts: it records how far it was asked to step and what each
+// snapshot had to hold, and can be told to blow up at a given step.
+class CountingPhysics final : public PhysicsModule {
+ public:
+  CountingPhysics(double dt, double shear_rate) : dt_(dt), shear_rate_(shear_rate) {
+    ids_ = {0, 1};
+    radii_ = {0.5, 0.5};
+  }
+  const Clock& clock() const override { return clock_; }
+  double timestep() const override { return dt_; }
+  double shear_rate() const override { return shear_rate_; }
+  std::size_t particle_count() const override { return 2; }
+  void advance(std::int64_t steps) override {
+    for (std::int64_t s = 0; s < steps; ++s) {
+      if (clock_.step == fail_at) throw SimulationError("particle 1 at step " + std::to_string(clock_.step));
+      ++clock_.step;
+      clock_.time = static_cast<double>(clock_.step) * dt_;
+      clock_.strain = clock_.time * shear_rate_;
+    }
+    advances.push_back(steps);
+  }
+  const SnapshotView& snapshot(Needs needs) override {
+    view_.clock = clock_;
+    view_.provided = needs;
+    view_.ids = ids_;
+    view_.radii = radii_;
+    snapshot_needs.push_back(needs);
+    return view_;
+  }
+  void write_state(Sink&) const override {}
+  std::vector<std::pair<std::string, std::string>> facts() const override { return {}; }
+
+  std::vector<std::int64_t> advances;
+  std::vector<Needs> snapshot_needs;
+  std::int64_t fail_at = -1;
+
+ private:
+  double dt_, shear_rate_;
+  Clock clock_;
+  std::vector<std::uint64_t> ids_;
+  std::vector<double> radii_;
+  SnapshotView view_;
+};
+
+class RecordingObserver final : public Observer {
+ public:
+  RecordingObserver(Needs needs, std::vector<std::int64_t>* steps) : needs_(needs), steps_(steps) {}
+  Needs needs() const override { return needs_; }
+  void observe(const SnapshotView& snapshot, Sink& sink) override {
+    EXPECT_TRUE(snapshot.provided.contains(needs_));
+    steps_->push_back(snapshot.clock.step);
+    sink.append("value", static_cast<double>(snapshot.clock.step));
+  }
+  void end_run(Sink& sink, Summary& summary, const std::string& prefix) override {
+    sink.set_attribute("ended", std::int64_t{1});
+    summary.set(prefix + ".observations", static_cast<std::int64_t>(steps_->size()));
+  }
+
+ private:
+  Needs needs_;
+  std::vector<std::int64_t>* steps_;
+};
+
+struct Fixture {
+  CountingPhysics physics{0.01, 1.0};  // strain 0.01 per step
+  MemorySink root;
+  std::vector<std::int64_t> a_steps, b_steps;
+
+  Scheduler make() {
+    std::vector<ScheduledObserver> observers;
+    observers.push_back({"a", std::make_unique<RecordingObserver>(Need::positions, &a_steps), every_steps(30)});
+    observers.push_back({"b", std::make_unique<RecordingObserver>(Need::contacts, &b_steps), every_strain(0.25)});
+    return Scheduler(physics, std::move(observers), root, [this] { root.flush(); });
+  }
+};
+
+TEST(Scheduler, StepsExactlyToEachEventAndSharesOneSnapshot) {
+  Fixture f;
+  Scheduler scheduler = f.make();
+  const RunOutcome outcome = scheduler.run(RunInfo{}, RunLength{.steps = 100}, nullptr);
+  EXPECT_TRUE(outcome.completed);
+  EXPECT_EQ(outcome.final_clock.step, 100);
+  EXPECT_EQ(f.a_steps, (std::vector<std::int64_t>{30, 60, 90}));
+  EXPECT_EQ(f.b_steps, (std::vector<std::int64_t>{25, 50, 75, 100}));
+  // Seven events (steps 25, 30, 50, 60, 75, 90, 100): exactly one snapshot per event.
+  EXPECT_EQ(outcome.events, 7);
+  ASSERT_EQ(f.physics.snapshot_needs.size(), 7u);
+  // Only what the due observers need: at step 25 only b (contacts) is due.
+  EXPECT_TRUE(f.physics.snapshot_needs[0].has(Need::contacts));
+  EXPECT_FALSE(f.physics.snapshot_needs[0].has(Need::positions));
+  std::int64_t total = 0;
+  for (auto n : f.physics.advances) total += n;
+  EXPECT_EQ(total, 100);
+  // The scheduler writes the clock axes beside each observer's own series.
+  const MemorySink& a = f.root.child("a");
+  EXPECT_EQ(a.dataset("step").values, (std::vector<double>{30, 60, 90}));
+  EXPECT_NEAR(a.dataset("strain").values[1], 0.6, 1e-12);
+  EXPECT_EQ(a.dataset("value").shape, (std::vector<std::size_t>{3}));
+  EXPECT_GE(f.root.flushes(), 7);
+}
+
+TEST(Scheduler, RunsToAStrain) {
+  Fixture f;
+  Scheduler scheduler = f.make();
+  const RunOutcome outcome = scheduler.run(RunInfo{}, RunLength{.steps = -1, .strain = 0.5}, nullptr);
+  EXPECT_EQ(outcome.final_clock.step, 50);
+  EXPECT_EQ(f.b_steps, (std::vector<std::int64_t>{25, 50}));
+}
+
+TEST(Scheduler, ABlowUpIsCaughtAndEverythingBeforeItKept) {
+  Fixture f;
+  f.physics.fail_at = 70;
+  Scheduler scheduler = f.make();
+  const RunOutcome outcome = scheduler.run(RunInfo{}, RunLength{.steps = 100}, nullptr);
+  EXPECT_FALSE(outcome.completed);
+  EXPECT_NE(outcome.failure.find("particle 1"), std::string::npos);
+  EXPECT_EQ(f.a_steps, (std::vector<std::int64_t>{30, 60}));
+  Summary summary;
+  scheduler.finish(summary);
+  EXPECT_TRUE(std::holds_alternative<std::int64_t>(f.root.child("a").attribute("ended")));
+  EXPECT_EQ(std::get<std::int64_t>(summary.entries().at("b.observations")), 2);
+}
+
+}  // namespace
+}  // namespace thicket
