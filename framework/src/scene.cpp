@@ -1,0 +1,351 @@
+#include "thicket/framework/scene.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <utility>
+#include <variant>
+
+#include "parameter_declaration.hpp"
+#include "schema_text.hpp"
+#include "thicket/framework/registry.hpp"
+
+namespace thicket {
+namespace {
+
+constexpr const char* override_file = "--set";
+
+// One step of a key path: a map key, or a list index (`observers[1]`).
+using PathStep = std::variant<std::string, std::size_t>;
+
+// "observers[1].every.strain" -> observers, 1, every, strain; nullopt when malformed.
+std::optional<std::vector<PathStep>> split_key_path(const std::string& key_path) {
+  std::vector<PathStep> steps;
+  std::size_t at = 0;
+  const auto is_name_char = [](char c) { return c != '.' && c != '[' && c != ']' && c != '=' && c != ' '; };
+  while (true) {
+    const std::size_t name_start = at;
+    while (at < key_path.size() && is_name_char(key_path[at])) ++at;
+    if (at == name_start) return std::nullopt;
+    steps.emplace_back(key_path.substr(name_start, at - name_start));
+    while (at < key_path.size() && key_path[at] == '[') {
+      const std::size_t digits_start = ++at;
+      while (at < key_path.size() && key_path[at] >= '0' && key_path[at] <= '9') ++at;
+      if (at == digits_start || at >= key_path.size() || key_path[at] != ']') return std::nullopt;
+      steps.emplace_back(static_cast<std::size_t>(std::stoull(key_path.substr(digits_start, at - digits_start))));
+      ++at;
+    }
+    if (at == key_path.size()) return steps;
+    if (key_path[at] != '.') return std::nullopt;
+    ++at;
+  }
+}
+
+// The 1-based column in `key=value` where the value starts.
+int value_column(const SceneOverride& override_) { return static_cast<int>(override_.key_path.size()) + 2; }
+
+YAML::Node read_scene_document(const std::string& file) {
+  const SourceLocation whole_file{file, 0, 0};
+  std::error_code status;
+  if (!std::filesystem::exists(file, status)) throw ConfigError(whole_file, "", "a scene file", "no such file");
+  if (std::filesystem::is_directory(file, status)) throw ConfigError(whole_file, "", "a scene file", "a directory");
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in) throw ConfigError(whole_file, "", "a readable scene file", "a file that cannot be read");
+
+  YAML::Node root;
+  try {
+    root = YAML::Load(text.str());
+  } catch (const YAML::Exception& error) {
+    throw ConfigError({file, error.mark.line + 1, error.mark.column + 1}, "", "valid YAML", error.msg);
+  }
+  if (!root.IsMap()) {
+    const bool empty = !root.IsDefined() || root.IsNull();
+    const SourceLocation where =
+        root.Mark().is_null() ? SourceLocation{file, 1, 1} : SourceLocation{file, root.Mark().line + 1, root.Mark().column + 1};
+    throw ConfigError(where, "", "a map of scene keys", empty ? "an empty document" : describe_found(root));
+  }
+  return root;
+}
+
+// Puts one override's value into the document, creating the maps on its way.
+void apply_override(YAML::Node& root, const SceneOverride& override_) {
+  const std::optional<std::vector<PathStep>> steps = split_key_path(override_.key_path);
+  if (!steps) {
+    throw ConfigError({override_file, 1, 1}, override_.key_path, "a key path like forces.contact.stiffness",
+                      "'" + override_.key_path + "'");
+  }
+  YAML::Node value;
+  try {
+    value = YAML::Load(override_.value);
+  } catch (const YAML::Exception& error) {
+    throw ConfigError({override_file, error.mark.line + 1, value_column(override_) + error.mark.column},
+                      override_.key_path, "valid YAML", error.msg);
+  }
+
+  // Rebind with reset(): assigning one yaml-cpp node to another would overwrite the tree.
+  YAML::Node current;
+  current.reset(root);
+  std::string walked;
+  for (std::size_t k = 0; k < steps->size(); ++k) {
+    const bool last = k + 1 == steps->size();
+    if (const auto* name = std::get_if<std::string>(&(*steps)[k])) {
+      if (!current.IsMap() && !current.IsNull()) {
+        throw ConfigError({override_file, 1, 1}, walked, "a map to set '" + *name + "' in", describe_found(current));
+      }
+      walked = walked.empty() ? *name : walked + "." + *name;
+      if (last) {
+        current[*name] = value;
+      } else {
+        if (!current[*name].IsDefined()) current[*name] = YAML::Node(YAML::NodeType::Map);
+        YAML::Node next = current[*name];
+        current.reset(next);
+      }
+    } else {
+      const std::size_t index = std::get<std::size_t>((*steps)[k]);
+      const std::string item = walked + "[" + std::to_string(index) + "]";
+      if (!current.IsSequence() || index >= current.size()) {
+        throw ConfigError({override_file, 1, 1}, item, "a list with an item [" + std::to_string(index) + "]",
+                          describe_found(current));
+      }
+      walked = item;
+      if (last) {
+        current[index] = value;
+      } else {
+        YAML::Node next = current[index];
+        current.reset(next);
+      }
+    }
+  }
+}
+
+bool is_at_or_below(const std::string& path, const std::string& prefix) {
+  return path == prefix || (path.size() > prefix.size() && path.compare(0, prefix.size(), prefix) == 0 &&
+                            (path[prefix.size()] == '.' || path[prefix.size()] == '['));
+}
+
+// The schema of the map at `steps` minus the last step, following sections and (by their
+// variant key) list items; nullptr where the path leaves what the schema declares.
+const ParameterSchema* schema_of_parent(const ParameterSchema& root_schema, const YAML::Node& root,
+                                        const std::vector<PathStep>& steps) {
+  const ParameterSchema* schema = &root_schema;
+  const ParameterSpec* list = nullptr;  // the section_list an index step is into
+  YAML::Node node;
+  node.reset(root);
+  for (std::size_t k = 0; k + 1 < steps.size(); ++k) {
+    if (const auto* name = std::get_if<std::string>(&steps[k])) {
+      if (schema == nullptr || !node.IsMap()) return nullptr;
+      const ParameterSpec* spec = schema->find(*name);
+      if (spec == nullptr) return nullptr;
+      const YAML::Node& map = node;
+      YAML::Node child = map[*name];
+      node.reset(child);
+      list = spec->type == ParameterType::section_list ? spec : nullptr;
+      schema = spec->type == ParameterType::section ? spec->section.get() : nullptr;
+    } else {
+      if (list == nullptr || !node.IsSequence()) return nullptr;
+      const YAML::Node& sequence = node;
+      YAML::Node item = sequence[std::get<std::size_t>(steps[k])];
+      node.reset(item);
+      schema = list->section.get();
+      if (!list->variant_key.empty()) {
+        const YAML::Node& item_map = item;
+        const YAML::Node kind = item.IsMap() ? item_map[list->variant_key] : YAML::Node();
+        const bool known = kind.IsScalar() && list->variant_schema &&
+                           std::find(list->variants.begin(), list->variants.end(), kind.Scalar()) != list->variants.end();
+        schema = known ? list->variant_schema(kind.Scalar()).get() : nullptr;
+      }
+      list = nullptr;
+    }
+  }
+  return schema;
+}
+
+// `--set run.strain=0.5` on a scene that says `run: {steps: 100}` means "run to strain 0.5":
+// setting one key of an exactly-one / at-most-one group removes the other keys of the group
+// that the file wrote (but not those another --set wrote: that conflict is reported).
+void drop_replaced_alternatives(YAML::Node& root, const SceneOverride& override_, const ParameterSchema& schema,
+                                const std::vector<OverrideOrigin>& origins) {
+  const std::vector<PathStep> steps = *split_key_path(override_.key_path);
+  const auto* key = std::get_if<std::string>(&steps.back());
+  const ParameterSchema* parent_schema = schema_of_parent(schema, root, steps);
+  if (key == nullptr || parent_schema == nullptr) return;
+  const std::string parent_path = override_.key_path.substr(0, override_.key_path.size() - key->size());
+  YAML::Node parent;
+  parent.reset(root);
+  for (std::size_t k = 0; k + 1 < steps.size(); ++k) {
+    YAML::Node next = std::holds_alternative<std::string>(steps[k]) ? parent[std::get<std::string>(steps[k])]
+                                                                     : parent[std::get<std::size_t>(steps[k])];
+    parent.reset(next);
+  }
+  const auto drop_others = [&](const std::vector<std::vector<std::string>>& groups) {
+    for (const std::vector<std::string>& group : groups) {
+      if (std::find(group.begin(), group.end(), *key) == group.end()) continue;
+      for (const std::string& other : group) {
+        const std::string other_path = parent_path + other;
+        const bool set_by_override = std::any_of(origins.begin(), origins.end(), [&](const OverrideOrigin& origin) {
+          return is_at_or_below(origin.key_path, other_path);
+        });
+        if (other != *key && !set_by_override) parent.remove(other);
+      }
+    }
+  };
+  drop_others(parent_schema->exactly_one_groups());
+  drop_others(parent_schema->at_most_one_groups());
+}
+
+// Applies the overrides in order and returns where their values came from; an origin that a
+// later override replaced as a whole is dropped. With a schema, alternatives the file wrote
+// to an overridden key are dropped too.
+std::vector<OverrideOrigin> apply_overrides(YAML::Node& root, const std::vector<SceneOverride>& overrides,
+                                            const ParameterSchema* schema) {
+  std::vector<OverrideOrigin> origins;
+  for (const SceneOverride& override_ : overrides) {
+    apply_override(root, override_);
+    if (schema != nullptr) drop_replaced_alternatives(root, override_, *schema, origins);
+    std::erase_if(origins, [&](const OverrideOrigin& origin) { return is_at_or_below(origin.key_path, override_.key_path); });
+    origins.push_back({override_.key_path, value_column(override_)});
+  }
+  return origins;
+}
+
+std::string scene_folder(const std::string& file) { return std::filesystem::path(file).parent_path().string(); }
+
+ParameterSpec plugins_parameter() {
+  return with_default(declare("plugins", ParameterType::path_list,
+                              "shared objects with observer plugins, loaded before the observers are validated"),
+                      "[]");
+}
+
+// Two observers writing to one output group would mix their data.
+void check_observer_names_unique(const Settings& scene) {
+  std::map<std::string, std::size_t> seen;
+  const std::vector<Settings>& observers = scene.sections("observers");
+  for (std::size_t k = 0; k < observers.size(); ++k) {
+    const Settings& entry = observers[k];
+    const std::string name = entry.text("name").empty() ? entry.text("type") : entry.text("name");
+    const auto [first, inserted] = seen.emplace(name, k);
+    if (!inserted) {
+      entry.fail(entry.given("name") ? "name" : "type", "an observer name no other entry has (give each its own name:)",
+                 "'" + name + "', as observers[" + std::to_string(first->second) + "]");
+    }
+  }
+}
+
+}  // namespace
+
+SceneOverride parse_override(const std::string& argument) {
+  const std::size_t equals = argument.find('=');
+  if (equals == std::string::npos) {
+    throw ConfigError({override_file, 1, 1}, "", "key.path=value", "'" + argument + "'");
+  }
+  SceneOverride parsed{argument.substr(0, equals), argument.substr(equals + 1)};
+  if (!split_key_path(parsed.key_path)) {
+    throw ConfigError({override_file, 1, 1}, parsed.key_path, "a key path like forces.contact.stiffness",
+                      "'" + parsed.key_path + "'");
+  }
+  return parsed;
+}
+
+ParameterSchema scene_schema(const Registry& registry) {
+  constexpr bool inclusive = true;
+  ParameterSchema schema("scene", "a thicket run: the system, its forces, how long to run and what to observe");
+  schema.add(with_default(bounded(declare("seed", ParameterType::integer,
+                                          "seed of every random choice (packing, ...); same seed, same result"),
+                                  0.0, inclusive),
+                          "1"));
+
+  auto run = std::make_shared<ParameterSchema>("run", "how long the run lasts");
+  run->add(bounded(declare("strain", ParameterType::real,
+                           "run until the accumulated shear strain reaches this (strain units)"),
+                   0.0, !inclusive));
+  run->add(bounded(declare("steps", ParameterType::integer, "run this many time steps"), 1.0, inclusive));
+  run->exactly_one_of({"strain", "steps"});
+  schema.add(required(of_section(declare("run", ParameterType::section, "how long the run lasts: strain | steps"), run)));
+
+  for (const ParameterSpec& spec : registry.scene_parameters()) schema.add(spec);
+
+  auto forces = std::make_shared<ParameterSchema>("forces", "the force terms; a term not named here is off");
+  for (const ComponentInfo& term : registry.force_terms()) {
+    forces->add(of_section(declare(term.name, ParameterType::section, term.doc), term.schema));
+  }
+  schema.add(with_default(
+      of_section(declare("forces", ParameterType::section, "the force terms; a term not named here is off"), forces),
+      "{}"));
+
+  schema.add(plugins_parameter());
+
+  std::map<std::string, std::shared_ptr<const ParameterSchema>> observer_schemas;
+  ParameterSpec observers = with_default(
+      of_section(declare("observers", ParameterType::section_list,
+                         "what to measure, and when; each entry names its observer by `type`"),
+                 Registry::trigger_schema()),
+      "[]");
+  for (const ComponentInfo& observer : registry.observers()) {
+    observers.variants.push_back(observer.name);
+    observer_schemas.emplace(observer.name, registry.observer_schema(observer.name));
+  }
+  observers.variant_key = "type";
+  observers.variant_schema = [observer_schemas](const std::string& type) -> std::shared_ptr<const ParameterSchema> {
+    const auto found = observer_schemas.find(type);
+    return found == observer_schemas.end() ? nullptr : found->second;
+  };
+  schema.add(observers);
+
+  auto output = std::make_shared<ParameterSchema>("output", "where the results go");
+  output->add(with_default(declare("file", ParameterType::text,
+                                   "HDF5 output file; empty = <scene file stem>.h5 in the current directory"),
+                           "\"\""));
+  output->add(with_default(
+      declare("overwrite", ParameterType::boolean, "replace an existing output file instead of refusing to run"),
+      "false"));
+  schema.add(with_default(of_section(declare("output", ParameterType::section, "where the results go"), output), "{}"));
+  return schema;
+}
+
+Scene load_scene(const std::string& file, const std::vector<SceneOverride>& overrides, const Registry& registry) {
+  YAML::Node root = read_scene_document(file);
+  const ParameterSchema schema = scene_schema(registry);
+  const std::vector<OverrideOrigin> origins = apply_overrides(root, overrides, &schema);
+  const SettingsBuilder builder(file, scene_folder(file), origins);
+  Scene scene{file, builder.build(root, schema), ""};
+  check_observer_names_unique(scene.root);
+  registry.check_scene(scene.root);
+  YAML::Emitter emitter;
+  emitter << scene.root.resolved();
+  scene.resolved_yaml = std::string(emitter.c_str()) + "\n";
+  return scene;
+}
+
+std::vector<ScenePlugin> scene_plugins(const std::string& file, const std::vector<SceneOverride>& overrides) {
+  YAML::Node root = read_scene_document(file);
+  const std::vector<OverrideOrigin> origins = apply_overrides(root, overrides, nullptr);
+  // Only `plugins` is read now: the rest may name observers the plugins define.
+  YAML::Node plugins_only(YAML::NodeType::Map);
+  const YAML::Node& document = root;
+  if (document["plugins"].IsDefined()) plugins_only["plugins"] = document["plugins"];
+  ParameterSchema schema("scene", "");
+  schema.add(plugins_parameter());
+  const SettingsBuilder builder(file, scene_folder(file), origins);
+  const Settings settings = builder.build(plugins_only, schema);
+  const auto paths = settings.resolved()["plugins"].as<std::vector<std::string>>();
+  std::vector<ScenePlugin> plugins;
+  for (std::size_t k = 0; k < paths.size(); ++k) {
+    const std::string key = "plugins[" + std::to_string(k) + "]";
+    plugins.push_back({paths[k], settings.location(key), key});
+  }
+  return plugins;
+}
+
+std::vector<std::string> scene_plugin_paths(const std::string& file, const std::vector<SceneOverride>& overrides) {
+  std::vector<std::string> paths;
+  for (const ScenePlugin& plugin : scene_plugins(file, overrides)) paths.push_back(plugin.path);
+  return paths;
+}
+
+}  // namespace thicket
