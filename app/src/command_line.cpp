@@ -1,0 +1,231 @@
+#include "thicket/app/command_line.hpp"
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include <boost/program_options.hpp>
+
+#include "thicket/app/progress_bar.hpp"
+#include "thicket/framework/component_docs.hpp"
+#include "thicket/framework/config_error.hpp"
+#include "thicket/framework/plugin_loader.hpp"
+#include "thicket/framework/registry.hpp"
+#include "thicket/framework/scene.hpp"
+#include "thicket/framework/simulation_run.hpp"
+#include "thicket/framework/version.hpp"
+#include "thicket/observers/builtin_observers.hpp"
+#include "thicket/physics/components.hpp"
+
+namespace thicket::app {
+namespace po = boost::program_options;
+namespace {
+
+constexpr const char* usage_text =
+    "thicket: discrete-element simulations of sheared dense suspensions\n"
+    "\n"
+    "usage:\n"
+    "  thicket run SCENE.yaml [-o OUT.h5] [--set key.path=value ...] [--summary FILE.yaml]\n"
+    "                         [--overwrite] [--quiet]\n"
+    "  thicket validate SCENE.yaml [--set key.path=value ...]\n"
+    "  thicket list [--markdown] [--plugin LIB.so ...]\n"
+    "  thicket --help | --version\n"
+    "\n"
+    "  run        run the scene; writes one HDF5 file (layout: docs/output-format.md)\n"
+    "  validate   check the scene and print what it would run, without running it\n"
+    "  list       every scene key, force term, observer and trigger, with types, defaults,\n"
+    "             bounds and docs (--markdown: docs/config-reference.md)\n";
+
+// The built-ins, added by explicit calls: no static self-registration.
+void register_builtins(Registry& registry) {
+  physics::register_components(registry);
+  observers::register_builtin_observers(registry);
+}
+
+std::vector<SceneOverride> parse_overrides(const std::vector<std::string>& arguments) {
+  std::vector<SceneOverride> overrides;
+  overrides.reserve(arguments.size());
+  for (const std::string& argument : arguments) overrides.push_back(parse_override(argument));
+  return overrides;
+}
+
+// Loads the plugins a scene names into the registry; a failure points at the plugins entry.
+void load_plugins(const std::string& scene_file, const std::vector<SceneOverride>& overrides,
+                  PluginLibraries& plugins, Registry& registry) {
+  for (const ScenePlugin& plugin : scene_plugins(scene_file, overrides)) {
+    try {
+      plugins.load(plugin.path, registry);
+    } catch (const std::exception& error) {
+      throw ConfigError(plugin.where, plugin.key_path, "a loadable thicket plugin", error.what());
+    }
+  }
+}
+
+std::string default_output_path(const Scene& scene, const std::string& command_line_output) {
+  if (!command_line_output.empty()) return command_line_output;
+  const std::string configured = scene.root.section("output").text("file");
+  if (!configured.empty()) return configured;
+  return std::filesystem::path(scene.file).stem().string() + ".h5";
+}
+
+std::string format_number(double value) {
+  std::ostringstream text;
+  text << std::setprecision(4) << value;
+  return text.str();
+}
+
+void print_run_summary(std::ostream& out, const RunReport& report, const std::string& output_path) {
+  const Summary& summary = report.summary;
+  const auto& entries = summary.entries();
+  auto real = [&](const std::string& key) {
+    const auto it = entries.find(key);
+    if (it == entries.end()) return NAN;
+    if (const auto* d = std::get_if<double>(&it->second)) return *d;
+    if (const auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
+    return NAN;
+  };
+  out << "thicket: " << (report.outcome.completed ? "completed " : "STOPPED after ")
+      << static_cast<long long>(real("run.steps")) << " steps (strain " << format_number(real("run.final_strain"))
+      << ", dt " << format_number(real("run.dt")) << ") of " << static_cast<long long>(real("run.particles"))
+      << " particles in " << format_number(real("run.wall_seconds")) << " s ("
+      << format_number(real("run.particle_steps_per_second")) << " particle-steps/s)\n";
+  for (const auto& [key, value] : entries) {
+    if (const auto* mean = std::get_if<Summary::Mean>(&value)) {
+      out << "  " << std::left << std::setw(36) << key << " " << format_number(mean->mean) << " +- "
+          << format_number(mean->stderr_) << "  (" << mean->samples << " samples)\n";
+    }
+  }
+  out << "output: " << std::filesystem::absolute(output_path).string() << "\n";
+}
+
+int command_run(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err, bool validate_only) {
+  po::options_description options(validate_only ? "thicket validate options" : "thicket run options");
+  std::vector<std::string> sets;
+  std::string output;
+  std::string summary_file;
+  options.add_options()("help,h", "show this help")(
+      "set", po::value(&sets)->composing(), "override a scene key: --set forces.contact.stiffness=2e4");
+  if (!validate_only) {
+    options.add_options()("output,o", po::value(&output), "output HDF5 file (default: output.file, or SCENE.h5)")(
+        "summary", po::value(&summary_file), "write the run's figures as YAML to this file")(
+        "overwrite", "replace an existing output file")("quiet,q", "no progress output");
+  }
+  po::options_description hidden;
+  std::string scene_file;
+  hidden.add_options()("scene", po::value(&scene_file));
+  po::options_description all;
+  all.add(options).add(hidden);
+  po::positional_options_description positional;
+  positional.add("scene", 1);
+  po::variables_map vm;
+  po::store(po::command_line_parser(arguments).options(all).positional(positional).run(), vm);
+  po::notify(vm);
+  if (vm.count("help") != 0u) {
+    out << options << "\n";
+    return exit_ok;
+  }
+  if (scene_file.empty()) {
+    err << "thicket: missing SCENE.yaml\n" << usage_text;
+    return exit_bad_input;
+  }
+
+  // Everything that can fail on bad input happens before the output file is touched.
+  const std::vector<SceneOverride> overrides = parse_overrides(sets);
+  PluginLibraries plugins;  // declared before the registry: plugin code outlives its objects
+  Registry registry;
+  register_builtins(registry);
+  load_plugins(scene_file, overrides, plugins, registry);
+  const Scene scene = load_scene(scene_file, overrides, registry);
+  RunOptions run_options;
+  run_options.output_path = default_output_path(scene, output);
+  run_options.overwrite = vm.count("overwrite") != 0u || scene.root.section("output").boolean("overwrite");
+  if (validate_only) {
+    check_run_settings(scene.root, run_options);
+    out << scene_file << ": valid\n" << scene.resolved_yaml << "\n";
+    return exit_ok;
+  }
+  SimulationRun run(scene, registry, run_options);
+  for (const auto& [key, value] : run.physics().facts()) {
+    if (vm.count("quiet") == 0u) err << "thicket: " << key << " = " << value << "\n";
+  }
+
+  const bool quiet = vm.count("quiet") != 0u;
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  const ProgressStyle style = quiet ? ProgressStyle::none : (terminal ? ProgressStyle::bar : ProgressStyle::lines);
+  auto progress = make_progress(style, err, run.end_strain(), run.physics().particle_count());
+  const RunReport report = run.execute(progress.get());
+
+  if (!summary_file.empty()) {
+    std::ofstream file(summary_file);
+    file << report.summary.to_yaml() << "\n";
+    if (!file) err << "thicket: could not write the summary to " << summary_file << "\n";
+  }
+  if (!report.outcome.completed) {
+    err << "thicket: the run stopped: " << report.outcome.failure << "\n"
+        << "thicket: everything up to the last event is in " << run_options.output_path
+        << " (status attribute says why; the state at the failure is in /failed_state/)\n";
+    if (!quiet) print_run_summary(out, report, run_options.output_path);
+    return exit_run_failed;
+  }
+  if (!quiet) print_run_summary(out, report, run_options.output_path);
+  return exit_ok;
+}
+
+int command_list(const std::vector<std::string>& arguments, std::ostream& out) {
+  po::options_description options("thicket list options");
+  std::vector<std::string> plugin_paths;
+  options.add_options()("help,h", "show this help")("markdown", "print docs/config-reference.md")(
+      "plugin", po::value(&plugin_paths)->composing(), "also list the components of this plugin");
+  po::variables_map vm;
+  po::store(po::command_line_parser(arguments).options(options).run(), vm);
+  po::notify(vm);
+  if (vm.count("help") != 0u) {
+    out << options << "\n";
+    return exit_ok;
+  }
+  PluginLibraries plugins;
+  Registry registry;
+  register_builtins(registry);
+  for (const std::string& path : plugin_paths) plugins.load(path, registry);
+  out << (vm.count("markdown") != 0u ? format_config_reference_markdown(registry) : format_component_list(registry));
+  return exit_ok;
+}
+
+}  // namespace
+
+int run_command_line(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
+  try {
+    if (arguments.empty() || arguments[0] == "--help" || arguments[0] == "-h" || arguments[0] == "help") {
+      out << usage_text;
+      return arguments.empty() ? exit_bad_input : exit_ok;
+    }
+    if (arguments[0] == "--version" || arguments[0] == "-V") {
+      out << "thicket " << THICKET_VERSION << " (git " << THICKET_GIT_COMMIT << ", plugin ABI "
+          << THICKET_PLUGIN_ABI << ")\n";
+      return exit_ok;
+    }
+    const std::string& command = arguments[0];
+    const std::vector<std::string> rest(arguments.begin() + 1, arguments.end());
+    if (command == "run") return command_run(rest, out, err, false);
+    if (command == "validate") return command_run(rest, out, err, true);
+    if (command == "list") return command_list(rest, out);
+    err << "thicket: unknown command '" << command << "'\n" << usage_text;
+    return exit_bad_input;
+  } catch (const ConfigError& error) {
+    err << error.what() << "\n";
+    return exit_bad_input;
+  } catch (const po::error& error) {
+    err << "thicket: " << error.what() << "\n" << usage_text;
+    return exit_bad_input;
+  } catch (const std::exception& error) {
+    err << "thicket: " << error.what() << "\n";
+    return exit_bad_input;
+  }
+}
+
+}  // namespace thicket::app

@@ -1,0 +1,52 @@
+// Steps of the DEM through the public interface (scene -> registry -> physics module), so the
+// figure is what a run pays per step, at several particle counts and with each force term.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "thicket/framework/registry.hpp"
+#include "thicket/framework/scene.hpp"
+#include "thicket/physics/components.hpp"
+
+namespace {
+
+std::unique_ptr<thicket::PhysicsModule> make_module(int particles, const std::string& forces) {
+  const auto path = std::filesystem::temp_directory_path() / ("thicket_bench_" + std::to_string(particles) + ".yaml");
+  {
+    std::ofstream scene(path);
+    scene << "seed: 1\nparticles: {count: " << particles << ", diameters: [1.0, 1.4]}\n"
+          << "volume_fraction: 0.3\nflow: {shear_rate: 1.0, stokes_number: 0.1}\n"
+          << "forces: " << forces << "\nrun: {steps: 1}\n";
+  }
+  thicket::Registry registry;
+  thicket::physics::register_components(registry);
+  const thicket::Scene scene = thicket::load_scene(path.string(), {}, registry);
+  auto module = registry.make_physics(scene.root);
+  std::filesystem::remove(path);
+  return module;
+}
+
+void run_steps(benchmark::State& state, const std::string& forces) {
+  const auto particles = static_cast<int>(state.range(0));
+  auto module = make_module(particles, forces);
+  module->advance(100);  // leave the packing's first neighbour-list builds out of the timing
+  constexpr int steps_per_iteration = 50;
+  for (auto _ : state) module->advance(steps_per_iteration);
+  state.counters["particle_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(particles) * steps_per_iteration * static_cast<double>(state.iterations()),
+      benchmark::Counter::kIsRate);
+}
+
+void BM_ContactAndDrag(benchmark::State& state) { run_steps(state, "{contact: {stiffness: 1.0e4}, drag: {}}"); }
+void BM_ContactOnly(benchmark::State& state) { run_steps(state, "{contact: {stiffness: 1.0e4}}"); }
+void BM_DragOnly(benchmark::State& state) { run_steps(state, "{drag: {}}"); }
+
+BENCHMARK(BM_ContactAndDrag)->Arg(500)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ContactOnly)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DragOnly)->Arg(2000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

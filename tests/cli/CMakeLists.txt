@@ -1,0 +1,38 @@
+# End-to-end tests of the `thicket` command, as a user runs it. The checks read the HDF5
+# output with Debian's python3-h5py (/usr/bin/python3, installed by scripts/ensure_dependencies.sh).
+set(THICKET_PYTHON /usr/bin/python3)
+set(cli_cases
+  quickstart_scene_runs
+  summary_has_run_figures_and_means
+  bad_input_is_reported_before_any_work
+  overrides_are_validated_like_the_file
+  existing_output_is_not_overwritten
+  observers_do_not_change_the_trajectory
+  same_seed_same_result
+  sigkill_leaves_a_readable_file
+  restart_from_final_state
+  blow_up_stops_with_a_message
+  config_reference_is_up_to_date
+  list_explains_every_key
+  version_and_help)
+foreach(case IN LISTS cli_cases)
+  add_test(NAME cli.${case}
+           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.py ${case}
+                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()
+
+# The out-of-tree plugin workflow: install, build observers/examples against the install,
+# run a scene that loads it (tests/cli/plugin_out_of_tree.sh). It installs the current build,
+# so it needs `cmake --build` to have finished (ctest runs after the build).
+add_test(NAME cli.plugin_out_of_tree
+         COMMAND ${CMAKE_COMMAND} -E env CMAKE=${CMAKE_COMMAND} CMAKE_GENERATOR=${CMAKE_GENERATOR}
+                 CXX=${CMAKE_CXX_COMPILER}
+                 bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli.plugin_out_of_tree PROPERTIES LABELS cli TIMEOUT 600)
+
+# The stand-in plugins of tests/framework/test_plugin_loader.cpp. (They belong with the
+# framework tests; they are added here only because tests/CMakeLists.txt globs that folder.)
+add_subdirectory(${PROJECT_SOURCE_DIR}/tests/framework/plugin_fixtures
+                 ${CMAKE_CURRENT_BINARY_DIR}/plugin_fixtures)

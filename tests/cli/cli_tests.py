@@ -1,0 +1,346 @@
+#!/usr/bin/python3
+"""End-to-end tests of the thicket command line, run as a user would run it.
+
+Each test case is one function; ctest runs `cli_tests.py CASE --thicket BIN --source DIR --workdir DIR`.
+A case passes by returning and fails by raising (AssertionError with a message).
+"""
+import argparse
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import time
+
+import h5py
+import numpy as np
+import yaml
+
+ERROR_LINE = re.compile(r"^(?P<file>[^:\n]+):(?P<line>\d+):(?P<column>\d+): (?P<key>[^:]+): expected (?P<expected>.+), got (?P<got>.+)$")
+
+SMALL_SCENE = """\
+seed: {seed}
+particles: {{count: 100, diameters: [1.0, 1.4]}}
+volume_fraction: 0.3
+flow: {{shear_rate: 1.0, stokes_number: 0.1}}
+forces:
+  contact: {{stiffness: 1.0e4}}
+  drag: {{}}
+run: {{strain: {strain}}}
+observers:
+{observers}
+"""
+DEFAULT_OBSERVERS = """\
+  - {type: rheology, every: {strain: 0.02}}
+  - {type: coordination, every: {strain: 0.02}}
+"""
+
+
+class Context:
+    def __init__(self, thicket, source, workdir):
+        self.thicket = thicket
+        self.source = source
+        self.workdir = workdir
+
+    def path(self, name):
+        return os.path.join(self.workdir, name)
+
+    def scene(self, name, text):
+        path = self.path(name)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def small_scene(self, name, seed=1, strain=0.2, observers=DEFAULT_OBSERVERS):
+        return self.scene(name, SMALL_SCENE.format(seed=seed, strain=strain, observers=observers or "  []"))
+
+    def run(self, *args, expect=0):
+        result = subprocess.run([self.thicket, *args], cwd=self.workdir, capture_output=True, text=True, timeout=280)
+        if expect is not None and result.returncode != expect:
+            raise AssertionError(f"thicket {' '.join(args)} exited {result.returncode}, expected {expect}\n"
+                                 f"stdout:\n{result.stdout}\nstderr:\n{result.stderr}")
+        return result
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
+
+
+def line_of(text, token, occurrence=1):
+    """1-based line number of the `occurrence`-th line containing token, and 1-based column of it."""
+    seen = 0
+    for number, line in enumerate(text.splitlines(), start=1):
+        if token in line:
+            seen += 1
+            if seen == occurrence:
+                return number, line.index(token) + 1
+    raise AssertionError(f"{token!r} not in scene")
+
+
+def first_error(stderr):
+    line = stderr.strip().splitlines()[0] if stderr.strip() else ""
+    match = ERROR_LINE.match(line)
+    check(match is not None, f"error is not 'FILE:LINE:COLUMN: key: expected ..., got ...':\n{stderr}")
+    return match
+
+
+# --------------------------------------------------------------------------------------------
+
+def quickstart_scene_runs(ctx):
+    scene = os.path.join(ctx.source, "configs", "quickstart.yaml")
+    out = ctx.path("quickstart.h5")
+    result = ctx.run("run", scene, "-o", out, "--set", "run.strain=0.7")
+    check("output:" in result.stdout and out in result.stdout, f"no output path in summary:\n{result.stdout}")
+    with h5py.File(out, "r") as f:
+        check(f.attrs["status"] == "complete", f"status {f.attrs['status']}")
+        check(f.attrs["format"] == "thicket-run", "format attribute")
+        scene_text = f["scene"][()].decode()
+        check(yaml.safe_load(scene_text)["run"]["strain"] == 0.7, "resolved scene lacks the override")
+        rheology = f["observers/rheology"]
+        strains = rheology["strain"][:]
+        check(len(strains) >= 3, f"too few observations: {strains}")
+        check(np.all(strains >= 0.5 - 1e-9), f"observations before the warm-up: {strains}")
+        # Observations land on the first step at or after each multiple of 0.05.
+        check(np.allclose(np.diff(strains), 0.05, atol=2e-3), f"uneven spacing {np.diff(strains)}")
+        check(len(rheology["eta_s"]) == len(strains), "eta_s length differs from strain axis")
+        check(np.all(np.isfinite(rheology["eta_s"][:])), "eta_s not finite")
+        check(f["final/position"].shape == (500, 3), f"final positions {f['final/position'].shape}")
+
+
+def summary_has_run_figures_and_means(ctx):
+    scene = ctx.small_scene("s.yaml", strain=0.3)
+    out, summary_path = ctx.path("s.h5"), ctx.path("summary.yaml")
+    ctx.run("run", scene, "-o", out, "--summary", summary_path, "--quiet")
+    with open(summary_path) as f:
+        summary = yaml.safe_load(f)
+    run = summary["run"]
+    for key in ("steps", "dt", "wall_seconds", "particle_steps_per_second", "final_strain"):
+        check(key in run, f"summary run.{key} missing: {run}")
+    check(abs(run["final_strain"] - 0.3) <= run["dt"] * 1.0 + 1e-12, f"final strain {run['final_strain']}")
+    with h5py.File(out, "r") as f:
+        z_series = f["observers/coordination/Z"][:]
+        eta_series = f["observers/rheology/eta_s"][:]
+    z = summary["coordination"]["Z"]
+    check(np.isclose(z["mean"], z_series.mean(), rtol=1e-12), f"Z mean {z['mean']} vs series {z_series.mean()}")
+    eta = summary["rheology"]["eta_s"]
+    check(np.isclose(eta["mean"], eta_series.mean(), rtol=1e-12), "eta_s mean differs from its series")
+    check(eta["stderr"] > 0 and np.isfinite(eta["stderr"]), f"eta_s stderr {eta['stderr']}")
+    # The blocked error is never below the naive standard error of a positively correlated series
+    # by more than a factor that blocking could explain; it must at least be of the right size.
+    naive = eta_series.std(ddof=1) / np.sqrt(len(eta_series))
+    check(0.3 * naive <= eta["stderr"] <= 10 * naive, f"stderr {eta['stderr']} vs naive {naive}")
+    check(eta["samples"] == len(eta_series), "samples count")
+
+
+BAD_SCENES = [
+    # (name, scene text, token to locate, key path, fragment of the message)
+    ("typo", SMALL_SCENE.format(seed=1, strain=0.1, observers="  []").replace("stiffness", "stifness"),
+     "stifness", "forces.contact.stifness", "did you mean 'stiffness'"),
+    ("type", SMALL_SCENE.format(seed=1, strain=0.1, observers="  []").replace("1.0e4", "stiff"),
+     "stiff}", "forces.contact.stiffness", "got 'stiff'"),
+    ("range", SMALL_SCENE.format(seed=1, strain=0.1, observers="  []").replace("0.3", "-0.3"),
+     "-0.3", "volume_fraction", "got -0.3"),
+    ("observer_type", SMALL_SCENE.format(seed=1, strain=0.1, observers="  - {type: rheolgy, every: {steps: 10}}"),
+     "rheolgy", "observers[0].type", "did you mean 'rheology'"),
+    ("plugin", SMALL_SCENE.format(seed=1, strain=0.1, observers="  []") + "plugins: [no-such-plugin.so]\n",
+     "no-such-plugin.so", "plugins[0]", "no-such-plugin.so"),
+]
+
+
+def bad_input_is_reported_before_any_work(ctx):
+    for name, text, token, key, fragment in BAD_SCENES:
+        scene = ctx.scene(f"{name}.yaml", text)
+        out = ctx.path(f"{name}.h5")
+        result = ctx.run("run", scene, "-o", out, expect=1)
+        match = first_error(result.stderr)
+        line, column = line_of(text, token)
+        check(match["file"] == scene, f"{name}: file {match['file']}")
+        check(int(match["line"]) == line, f"{name}: line {match['line']} != {line}: {result.stderr}")
+        check(int(match["column"]) == column, f"{name}: column {match['column']} != {column}: {result.stderr}")
+        check(match["key"] == key, f"{name}: key {match['key']} != {key}")
+        check(fragment in result.stderr, f"{name}: {fragment!r} not in {result.stderr}")
+        check(not os.path.exists(out), f"{name}: output file created by a failed validation")
+    # Malformed YAML: an unclosed flow map; the parser's position is reported.
+    scene = ctx.scene("malformed.yaml", "seed: 1\nparticles: {count: 10\nrun: {steps: 1}\n")
+    result = ctx.run("run", scene, "-o", ctx.path("malformed.h5"), expect=1)
+    match = first_error(result.stderr)
+    check(match["file"] == scene and int(match["line"]) >= 2, f"malformed: {result.stderr}")
+    check(not os.path.exists(ctx.path("malformed.h5")), "malformed: output created")
+    # Missing required key: no `run` section; reported at the document (line 1).
+    text = SMALL_SCENE.format(seed=1, strain=0.1, observers="  []").replace("run: {strain: 0.1}\n", "")
+    result = ctx.run("validate", ctx.scene("missing.yaml", text), expect=1)
+    match = first_error(result.stderr)
+    check(match["key"] == "run", f"missing: {result.stderr}")
+    # A strain-based run without flow cannot end.
+    text = SMALL_SCENE.format(seed=1, strain=0.1, observers="  []").replace("shear_rate: 1.0, stokes_number: 0.1",
+                                                                              "shear_rate: 0")
+    result = ctx.run("validate", ctx.scene("noflow.yaml", text), expect=1)
+    match = first_error(result.stderr)
+    check(match["key"] == "run.strain", f"noflow: {result.stderr}")
+
+
+def overrides_are_validated_like_the_file(ctx):
+    scene = ctx.small_scene("o.yaml", strain=0.2, observers="  []")
+    result = ctx.run("run", scene, "-o", ctx.path("bad.h5"), "--set", "forces.contact.stiffness=abc", expect=1)
+    match = first_error(result.stderr)
+    check(match["file"] == "--set" and match["key"] == "forces.contact.stiffness", result.stderr)
+    result = ctx.run("run", scene, "-o", ctx.path("bad.h5"), "--set", "forces.contact.stifness=2", expect=1)
+    check("did you mean 'stiffness'" in result.stderr, result.stderr)
+    check(not os.path.exists(ctx.path("bad.h5")), "failed override created output")
+    out = ctx.path("good.h5")
+    ctx.run("run", scene, "-o", out, "--quiet", "--set", "run.strain=0.05", "--set", "forces.contact.stiffness=2e4")
+    with h5py.File(out, "r") as f:
+        resolved = yaml.safe_load(f["scene"][()].decode())
+        check(resolved["forces"]["contact"]["stiffness"] == 2e4, f"override lost: {resolved['forces']}")
+        check(resolved["run"]["strain"] == 0.05, "run.strain override lost")
+
+
+def existing_output_is_not_overwritten(ctx):
+    scene = ctx.small_scene("e.yaml", strain=0.05, observers="  []")
+    out = ctx.path("precious.h5")
+    with open(out, "w") as f:
+        f.write("precious")
+    result = ctx.run("run", scene, "-o", out, expect=1)
+    check("exist" in result.stderr, result.stderr)
+    with open(out) as f:
+        check(f.read() == "precious", "existing file was modified")
+    ctx.run("run", scene, "-o", out, "--overwrite", "--quiet")
+    with h5py.File(out, "r") as f:
+        check(f.attrs["status"] == "complete", "overwrite run incomplete")
+
+
+def final(path, name):
+    with h5py.File(path, "r") as f:
+        return f["final"][name][:]
+
+
+def observers_do_not_change_the_trajectory(ctx):
+    many = ("  - {type: rheology, every: {steps: 7}}\n  - {type: coordination, every: {steps: 3}}\n"
+            "  - {type: rheology, name: late, every: {strain: 0.01}, after: {strain: 0.1}}\n")
+    ctx.run("run", ctx.small_scene("none.yaml", strain=0.2, observers=None), "-o", ctx.path("none.h5"), "--quiet")
+    ctx.run("run", ctx.small_scene("all.yaml", strain=0.2, observers=many), "-o", ctx.path("all.h5"), "--quiet")
+    for name in ("position", "velocity", "angular_velocity"):
+        a, b = final(ctx.path("none.h5"), name), final(ctx.path("all.h5"), name)
+        check(np.array_equal(a, b), f"{name} differs with observers on (max diff {np.abs(a - b).max()})")
+    with h5py.File(ctx.path("all.h5"), "r") as f:
+        check(len(f["observers/late/strain"]) > 0, "named second rheology observer wrote nothing")
+
+
+def same_seed_same_result(ctx):
+    for name, seed in (("a", 7), ("b", 7), ("c", 8)):
+        ctx.run("run", ctx.small_scene(f"{name}.yaml", seed=seed, strain=0.1), "-o", ctx.path(f"{name}.h5"), "--quiet")
+    a, b, c = (final(ctx.path(f"{n}.h5"), "position") for n in "abc")
+    check(np.array_equal(a, b), "same seed gave different results")
+    check(not np.array_equal(a, c), "different seeds gave the same result")
+    with h5py.File(ctx.path("a.h5"), "r") as f:
+        check(int(f.attrs["seed"]) == 7, "seed attribute")
+
+
+def sigkill_leaves_a_readable_file(ctx):
+    scene = ctx.small_scene("k.yaml", strain=1000.0, observers="  - {type: rheology, every: {strain: 0.002}}\n")
+    out = ctx.path("killed.h5")
+    process = subprocess.Popen([ctx.thicket, "run", scene, "-o", out, "--quiet"], cwd=ctx.workdir)
+    time.sleep(4.0)
+    check(process.poll() is None, "the long run ended before it could be killed")
+    process.send_signal(signal.SIGKILL)
+    process.wait()
+    with h5py.File(out, "r") as f:
+        check(f.attrs["status"] == "running", f"status {f.attrs['status']}")
+        group = f["observers/rheology"]
+        n = len(group["strain"])
+        check(n >= 1, "no event written before the kill")
+        for name in ("step", "time", "eta_s"):
+            check(len(group[name]) == n, f"{name} has {len(group[name])} entries, strain {n}")
+        check(np.all(np.isfinite(group["eta_s"][:])), "non-finite data")
+        check("scene" in f, "scene missing")
+
+
+def restart_from_final_state(ctx):
+    # One run of 2n steps against a run of n steps restarted from the first one's /final/ for n
+    # more: the restart restores positions, velocities, spins and the Lees-Edwards offset, so the
+    # two trajectories agree to round-off over this short stretch.
+    base = SMALL_SCENE.format(seed=3, strain=0.1, observers="  []")
+    ctx.run("run", ctx.scene("full.yaml", base.replace("run: {strain: 0.1}", "run: {steps: 400}")),
+            "-o", ctx.path("full.h5"), "--quiet")
+    ctx.run("run", ctx.scene("half.yaml", base.replace("run: {strain: 0.1}", "run: {steps: 200}")),
+            "-o", ctx.path("half.h5"), "--quiet")
+    restart = base.replace("particles: {count: 100, diameters: [1.0, 1.4]}", "particles: {from: half.h5}")
+    restart = restart.replace("volume_fraction: 0.3\n", "").replace("run: {strain: 0.1}", "run: {steps: 200}")
+    ctx.run("run", ctx.scene("restart.yaml", restart), "-o", ctx.path("restart.h5"), "--quiet")
+    check(np.array_equal(final(ctx.path("full.h5"), "id"), final(ctx.path("restart.h5"), "id")), "ids differ")
+    a, b = final(ctx.path("full.h5"), "position"), final(ctx.path("restart.h5"), "position")
+    check(np.abs(a - b).max() < 1e-8, f"restart diverged by {np.abs(a - b).max()}")
+
+
+def blow_up_stops_with_a_message(ctx):
+    text = SMALL_SCENE.format(seed=1, strain=5.0, observers="  - {type: rheology, every: {steps: 5}}")
+    text += "integrator: {timestep: 0.05, allow_unstable: true}\n"
+    scene = ctx.scene("blow.yaml", text)
+    out = ctx.path("blow.h5")
+    result = ctx.run("run", scene, "-o", out, "--quiet", expect=2)
+    check(re.search(r"particle", result.stderr) and re.search(r"step", result.stderr), result.stderr)
+    check("timestep" in result.stderr or "stiffness" in result.stderr, f"no parameter to change named: {result.stderr}")
+    with h5py.File(out, "r") as f:
+        check(str(f.attrs["status"]).startswith("failed"), f"status {f.attrs['status']}")
+        check("final" not in f, "a blown-up state was stored as /final/")
+        check("failed_state" in f, "no /failed_state/")
+    # A fixed step above the stability estimate is refused up front without allow_unstable.
+    text = text.replace(", allow_unstable: true", "")
+    result = ctx.run("validate", ctx.scene("refused.yaml", text), expect=1)
+    match = first_error(result.stderr)
+    check(match["key"] == "integrator.timestep", result.stderr)
+
+
+def config_reference_is_up_to_date(ctx):
+    result = ctx.run("list", "--markdown")
+    with open(os.path.join(ctx.source, "docs", "config-reference.md")) as f:
+        committed = f.read()
+    check(result.stdout == committed,
+          "docs/config-reference.md is stale: regenerate with `thicket list --markdown > docs/config-reference.md`")
+
+
+def list_explains_every_key(ctx):
+    listing = ctx.run("list").stdout
+    resolved = ctx.run("validate", os.path.join(ctx.source, "configs", "quickstart.yaml")).stdout
+    document = yaml.safe_load(resolved.split("\n", 1)[1])
+
+    def keys(node):
+        if isinstance(node, dict):
+            for k, v in node.items():
+                yield k
+                yield from keys(v)
+        elif isinstance(node, list):
+            for item in node:
+                yield from keys(item)
+
+    missing = sorted({k for k in keys(document) if not re.search(rf"\b{re.escape(str(k))}\b", listing)})
+    check(not missing, f"`thicket list` does not explain: {missing}")
+
+
+def version_and_help(ctx):
+    with open(os.path.join(ctx.source, "CMakeLists.txt")) as f:
+        version = re.search(r"project\(thicket VERSION ([0-9.]+)", f.read()).group(1)
+    check(version in ctx.run("--version").stdout, "version missing")
+    text = ctx.run("--help").stdout
+    for word in ("run", "validate", "list", "--set", "--summary"):
+        check(word in text, f"help lacks {word}")
+    ctx.run("frobnicate", expect=1)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("case")
+    parser.add_argument("--thicket", required=True)
+    parser.add_argument("--source", required=True)
+    parser.add_argument("--workdir", required=True)
+    args = parser.parse_args()
+    shutil.rmtree(args.workdir, ignore_errors=True)
+    os.makedirs(args.workdir)
+    globals()[args.case](Context(os.path.abspath(args.thicket), args.source, args.workdir))
+    print(f"{args.case}: passed")
+
+
+if __name__ == "__main__":
+    main()
