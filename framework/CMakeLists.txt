@@ -10,6 +10,8 @@ target_include_directories(thicket_framework PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# The public headers use C++20 (std::span): the exported target says so, so plugins get it too.
+target_compile_features(thicket_framework PUBLIC cxx_std_20)
 target_link_libraries(thicket_framework
   PUBLIC Eigen3::Eigen yaml-cpp
   PRIVATE thicket_warnings HDF5::HDF5 Boost::filesystem ${CMAKE_DL_LIBS})

@@ -18,6 +18,8 @@ function(thicket_add_test_folder folder)
 endfunction()
 
 thicket_add_test_folder(framework thicket::framework HDF5::HDF5)
+# Stand-in plugins (good, wrong ABI, not a plugin, ...) loaded by tests/framework/test_plugin_loader.cpp.
+add_subdirectory(framework/plugin_fixtures)
 thicket_add_test_folder(physics thicket::physics)
 thicket_add_test_folder(graphs thicket::graphs)
 thicket_add_test_folder(observers thicket::observers thicket::physics)

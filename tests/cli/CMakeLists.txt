@@ -31,8 +31,3 @@ add_test(NAME cli.plugin_out_of_tree
                  CXX=${CMAKE_CXX_COMPILER}
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.plugin_out_of_tree PROPERTIES LABELS cli TIMEOUT 600)
-
-# The stand-in plugins of tests/framework/test_plugin_loader.cpp. (They belong with the
-# framework tests; they are added here only because tests/CMakeLists.txt globs that folder.)
-add_subdirectory(${PROJECT_SOURCE_DIR}/tests/framework/plugin_fixtures
-                 ${CMAKE_CURRENT_BINARY_DIR}/plugin_fixtures)
