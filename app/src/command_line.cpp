@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <sstream>
 
 #include <boost/program_options.hpp>
@@ -82,12 +83,13 @@ std::string format_number(double value) {
 void print_run_summary(std::ostream& out, const RunReport& report, const std::string& output_path) {
   const Summary& summary = report.summary;
   const auto& entries = summary.entries();
-  auto real = [&](const std::string& key) {
+  auto real = [&](const std::string& key) -> double {
+    constexpr double missing = std::numeric_limits<double>::quiet_NaN();
     const auto it = entries.find(key);
-    if (it == entries.end()) return NAN;
+    if (it == entries.end()) return missing;
     if (const auto* d = std::get_if<double>(&it->second)) return *d;
     if (const auto* i = std::get_if<std::int64_t>(&it->second)) return static_cast<double>(*i);
-    return NAN;
+    return missing;
   };
   out << "thicket: " << (report.outcome.completed ? "completed " : "STOPPED after ")
       << static_cast<long long>(real("run.steps")) << " steps (strain " << format_number(real("run.final_strain"))
@@ -143,13 +145,16 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
   const Scene scene = load_scene(scene_file, overrides, registry);
   RunOptions run_options;
   run_options.output_path = default_output_path(scene, output);
-  run_options.overwrite = vm.count("overwrite") != 0u || scene.root.section("output").boolean("overwrite");
+  // validate writes nothing, so an existing output file is no reason to refuse the scene.
+  run_options.overwrite = validate_only || vm.count("overwrite") != 0u || scene.root.section("output").boolean("overwrite");
+  // Validation prepares the run exactly as `run` does (physics, packing, observers), so
+  // whatever `run` would refuse, `validate` refuses too; it only stops short of the output file.
+  SimulationRun run(scene, registry, run_options);
   if (validate_only) {
-    check_run_settings(scene.root, run_options);
     out << scene_file << ": valid\n" << scene.resolved_yaml << "\n";
+    for (const auto& [key, value] : run.physics().facts()) out << "# " << key << " = " << value << "\n";
     return exit_ok;
   }
-  SimulationRun run(scene, registry, run_options);
   for (const auto& [key, value] : run.physics().facts()) {
     if (vm.count("quiet") == 0u) err << "thicket: " << key << " = " << value << "\n";
   }

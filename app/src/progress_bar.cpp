@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iomanip>
+#include <limits>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -24,17 +25,18 @@ std::string format_duration(double seconds) {
 }
 
 class TimedProgress : public ProgressReporter {
- protected:
+ public:
   TimedProgress(std::ostream& stream, double end_strain, std::size_t particles)
       : stream_(stream), end_strain_(end_strain), particles_(particles), start_(std::chrono::steady_clock::now()) {}
 
+ protected:
   [[nodiscard]] double elapsed() const {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   }
   [[nodiscard]] std::string describe(const Clock& clock, double fraction) const {
     const double seconds = elapsed();
     const double rate = seconds > 0 ? static_cast<double>(clock.step) * static_cast<double>(particles_) / seconds : 0.0;
-    const double eta = fraction > 0 ? seconds * (1.0 - fraction) / fraction : NAN;
+    const double eta = fraction > 0 ? seconds * (1.0 - fraction) / fraction : std::numeric_limits<double>::quiet_NaN();
     std::ostringstream text;
     text << std::fixed << std::setprecision(3) << "strain " << clock.strain;
     if (end_strain_ > 0) text << "/" << end_strain_;

@@ -48,6 +48,23 @@ std::optional<std::vector<PathStep>> split_key_path(const std::string& key_path)
 // The 1-based column in `key=value` where the value starts.
 int value_column(const SceneOverride& override_) { return static_cast<int>(override_.key_path.size()) + 2; }
 
+// The top-level key whose value holds a syntax error, for the key path of the message. The
+// parser notices a missing `}` or `]` only where the next key starts, so an error at or before
+// the colon of a top-level key belongs to the key above it.
+std::string enclosing_top_level_key(const std::string& text, int error_line, int error_column) {
+  std::istringstream lines(text);
+  std::string line;
+  std::string found = "(document)";
+  for (int number = 0; std::getline(lines, line) && number <= error_line; ++number) {
+    if (line.empty() || line[0] == ' ' || line[0] == '#' || line[0] == '-') continue;
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    if (number == error_line && error_column <= static_cast<int>(colon)) break;
+    found = line.substr(0, colon);
+  }
+  return found;
+}
+
 YAML::Node read_scene_document(const std::string& file) {
   const SourceLocation whole_file{file, 0, 0};
   std::error_code status;
@@ -62,7 +79,9 @@ YAML::Node read_scene_document(const std::string& file) {
   try {
     root = YAML::Load(text.str());
   } catch (const YAML::Exception& error) {
-    throw ConfigError({file, error.mark.line + 1, error.mark.column + 1}, "", "valid YAML", error.msg);
+    throw ConfigError({file, error.mark.line + 1, error.mark.column + 1},
+                      enclosing_top_level_key(text.str(), error.mark.line, error.mark.column), "valid YAML",
+                      error.msg);
   }
   if (!root.IsMap()) {
     const bool empty = !root.IsDefined() || root.IsNull();
