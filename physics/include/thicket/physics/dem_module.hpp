@@ -1,0 +1,77 @@
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "thicket/framework/physics_module.hpp"
+#include "thicket/physics/blow_up_guard.hpp"
+#include "thicket/physics/force_term.hpp"
+#include "thicket/physics/lees_edwards_box.hpp"
+#include "thicket/physics/neighbour_list.hpp"
+#include "thicket/physics/particle_system.hpp"
+#include "thicket/physics/velocity_verlet.hpp"
+
+namespace thicket::physics {
+
+struct DemOptions {
+  double timestep = 1e-4;
+  double fluid_viscosity = 1.0;  // eta_f, for the snapshot's stress units
+  // Verlet-list skin in units of the smallest diameter (0.3 d_s: a rebuild every few
+  // hundred steps at the reference scene's rates, few extra pairs).
+  double neighbour_skin = 0.3;
+  BlowUpBounds bounds;
+  // Facts about how the scene was turned into this module (time step choice, packing ...).
+  std::vector<std::pair<std::string, std::string>> facts;
+};
+
+// The discrete-element model the scheduler drives: particles in a Lees-Edwards box, the
+// force terms the scene names, a velocity-Verlet step, and a blow-up check after every step.
+// A scene without pair terms builds no neighbour list.
+class DemModule final : public PhysicsModule {
+ public:
+  // Evaluates the initial forces (so the first half kick has them) and checks the initial
+  // state; throws SimulationError at step 0 if it is already beyond the bounds.
+  DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<std::unique_ptr<ForceTerm>> terms,
+            DemOptions options);
+
+  [[nodiscard]] const Clock& clock() const override { return clock_; }
+  [[nodiscard]] double timestep() const override { return integrator_.timestep(); }
+  [[nodiscard]] double shear_rate() const override { return box_.shear_rate(); }
+  [[nodiscard]] std::size_t particle_count() const override { return particles_.size(); }
+  void advance(std::int64_t steps) override;
+  [[nodiscard]] const SnapshotView& snapshot(Needs needs) override;
+  void write_state(Sink& group) const override;
+  [[nodiscard]] std::vector<std::pair<std::string, std::string>> facts() const override;
+
+  [[nodiscard]] const ParticleSystem& particles() const { return particles_; }
+  [[nodiscard]] const LeesEdwardsBox& box() const { return box_; }
+  [[nodiscard]] const NeighbourList* neighbour_list() const { return neighbours_ ? &*neighbours_ : nullptr; }
+
+ private:
+  void step();
+  void evaluate_forces();
+  void check_state() const;
+  [[nodiscard]] ForceContext force_context() const;
+
+  ParticleSystem particles_;
+  LeesEdwardsBox box_;
+  std::vector<std::unique_ptr<ForceTerm>> terms_;
+  std::optional<NeighbourList> neighbours_;
+  VelocityVerlet integrator_;
+  DemOptions options_;
+  Clock clock_;
+
+  // What the last snapshot() handed out.
+  SnapshotView view_;
+  std::vector<ContactRecord> contact_records_;
+  StressParts stress_;
+};
+
+// -(1/V) sum_i m_i (v_i - u_inf(x_i)) (x) (v_i - u_inf(x_i)): momentum carried by the velocity
+// fluctuations, negative on the diagonal like a pressure.
+[[nodiscard]] Mat3 kinetic_stress(const ParticleSystem& particles, const LeesEdwardsBox& box);
+
+}  // namespace thicket::physics

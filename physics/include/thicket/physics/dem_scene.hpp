@@ -1,0 +1,29 @@
+#pragma once
+#include <memory>
+#include <vector>
+
+#include "thicket/framework/parameter_schema.hpp"
+#include "thicket/framework/registry.hpp"
+#include "thicket/framework/settings.hpp"
+#include "thicket/physics/dem_module.hpp"
+
+namespace thicket::physics {
+
+// The top-level scene keys the DEM declares, each with its schema (the single source for
+// validation, `thicket list` and docs/config-reference.md).
+[[nodiscard]] std::vector<ParameterSpec> dem_scene_parameters();
+// The force terms: `contact` (stiffness, damping) and `drag` (no parameters).
+[[nodiscard]] std::vector<ComponentInfo> dem_force_terms();
+
+// Combinations the schema cannot see alone (particles.count without volume_fraction, density
+// and stokes_number both given, explicit particles without a box or outside it, ...). Throws
+// ConfigError through Settings::fail, pointing at the key.
+void check_dem_scene(const Settings& scene);
+
+// Builds the module from a validated, checked scene: the particles (packing, explicit list or
+// a previous run's /final/), the force terms it names, the time step. What can only be known
+// now (an unreadable restart file, a fixed time step above the stability limit, a packing the
+// generator cannot make) is a ConfigError at the key responsible.
+[[nodiscard]] std::unique_ptr<DemModule> make_dem_module(const Settings& scene);
+
+}  // namespace thicket::physics

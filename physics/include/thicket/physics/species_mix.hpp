@@ -1,0 +1,19 @@
+#pragma once
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace thicket::physics {
+
+// How many spheres of each diameter make up N: n_k proportional to volume_ratio_k / d_k^3
+// (species k takes volume share volume_ratio_k), rounded by largest remainder so that the
+// counts sum to N. An empty volume_ratio means equal volumes. 1872 spheres of [1, 1.4] at
+// equal volumes are 1372 + 500 (the paper's N_s/N_l = 1.4^3).
+[[nodiscard]] std::vector<std::size_t> species_counts(std::size_t total, std::span<const double> diameters,
+                                                      std::span<const double> volume_ratio);
+
+// The side of the cube in which these spheres fill the volume fraction phi.
+[[nodiscard]] double cubic_box_side(std::span<const std::size_t> counts, std::span<const double> diameters,
+                                    double volume_fraction);
+
+}  // namespace thicket::physics

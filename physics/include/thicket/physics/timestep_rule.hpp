@@ -1,0 +1,49 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace thicket::physics {
+
+// A time scale of the model and the fractions of it the time step may take.
+struct Timescale {
+  std::string key;             // e.g. "contact_time" (for reports)
+  std::string name;            // e.g. "contact time t_c = pi sqrt(m_eff/k_n)"
+  double value = 0.0;
+  double auto_fraction = 0.0;  // `auto` uses value * auto_fraction (times the safety factor)
+  // A fixed step above value * stable_fraction is refused unless allow_unstable (0: no limit).
+  double stable_fraction = 0.0;
+};
+
+// What sets the time scales: the smallest sphere, the stiffest and most damped interactions.
+struct TimescaleInputs {
+  double smallest_mass = 0.0;      // m_s = rho (4/3) pi a_s^3
+  double smallest_diameter = 0.0;  // d_s
+  std::optional<double> contact_stiffness;  // k_n, when the contact term is on
+  double contact_damping = 0.0;             // gamma_n
+  std::optional<double> drag_viscosity;     // eta_f, when drag is on
+  double shear_rate = 0.0;
+};
+
+// docs/physics.md, "Time step" (m_eff = m_s/2, two small spheres):
+//   contact time t_c = pi sqrt(m_eff/k_n):            auto t_c/50,    limit t_c/10
+//   dashpot time m_eff/gamma_n (if gamma_n > 0):       auto 0.1 of it, limit 2x (critical damping)
+//   drag time tau_drag = m_s/(3 pi eta_f d_s):         auto 0.1 of it, limit 2x
+// With none of these (no forces) the flow time 1/gdot (or 1) with auto 1e-3 and no limit.
+[[nodiscard]] std::vector<Timescale> model_timescales(const TimescaleInputs& inputs);
+
+struct TimestepChoice {
+  double timestep = 0.0;
+  bool automatic = false;
+  std::string limiting_scale;  // the time scale that set (auto) or bounds (fixed) the step
+  double limiting_value = 0.0;
+  double limiting_fraction = 0.0;      // the auto_fraction of that scale
+  std::optional<double> stable_limit;  // the largest fixed step accepted without allow_unstable
+  std::string stable_limit_scale;
+};
+
+// `fixed` empty: auto = safety * min(value * auto_fraction).
+[[nodiscard]] TimestepChoice choose_timestep(const std::vector<Timescale>& scales, std::optional<double> fixed,
+                                             double safety);
+
+}  // namespace thicket::physics

@@ -1,0 +1,99 @@
+#include "thicket/physics/cell_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace thicket::physics {
+namespace {
+
+std::int32_t positive_mod(std::int32_t a, std::int32_t n) {
+  const std::int32_t r = a % n;
+  return r < 0 ? r + n : r;
+}
+
+// The cell columns along one axis covering [lo, hi], or all of them when the axis is searched
+// whole; each appears once.
+void covered_cells(double lo, double hi, double width, std::int32_t count, bool whole,
+                   std::vector<std::int32_t>& out) {
+  out.clear();
+  if (whole) {
+    for (std::int32_t c = 0; c < count; ++c) out.push_back(c);
+    return;
+  }
+  const auto first = static_cast<std::int32_t>(std::floor(lo / width));
+  const auto last = static_cast<std::int32_t>(std::floor(hi / width));
+  for (std::int32_t c = first; c <= last && c - first < count; ++c) out.push_back(positive_mod(c, count));
+}
+
+}  // namespace
+
+CellGrid::CellGrid(const Vec3& box_size, double min_cell_width)
+    : box_size_(box_size), width_(box_size), min_cell_width_(min_cell_width) {
+  if (!(min_cell_width > 0.0)) throw std::invalid_argument("CellGrid: the cell width must be positive");
+  for (int axis = 0; axis < 3; ++axis) {
+    const double fit = std::floor(box_size[axis] / min_cell_width);
+    // Many cells only cost memory; cap them so a tiny cutoff cannot exhaust it.
+    counts_[axis] = static_cast<std::int32_t>(std::clamp(fit, 1.0, 1024.0));
+    width_[axis] = box_size[axis] / counts_[axis];
+  }
+  cells_.resize(static_cast<std::size_t>(counts_[0]) * counts_[1] * counts_[2]);
+}
+
+void CellGrid::clear() {
+  for (auto& cell : cells_) cell.clear();
+}
+
+std::int32_t CellGrid::cell_coordinate(double x, int axis) const {
+  const auto c = static_cast<std::int32_t>(std::floor(x / width_[axis]));
+  return std::clamp(c, 0, counts_[axis] - 1);
+}
+
+std::uint32_t CellGrid::flat_index(std::int32_t cx, std::int32_t cy, std::int32_t cz) const {
+  return static_cast<std::uint32_t>((cz * counts_[1] + cy) * counts_[0] + cx);
+}
+
+void CellGrid::insert(std::uint32_t index, const Vec3& position) {
+  cells_[flat_index(cell_coordinate(position.x(), 0), cell_coordinate(position.y(), 1),
+                    cell_coordinate(position.z(), 2))]
+      .push_back(index);
+}
+
+void CellGrid::cells_near(const Vec3& point, double range, const LeesEdwardsBox& box,
+                          std::vector<std::uint32_t>& cells) const {
+  cells.clear();
+  const bool whole_y = counts_[1] < 3;
+  const bool whole_z = counts_[2] < 3;
+  const bool whole_x = counts_[0] < 3 || whole_y;
+  for (int axis = 0; axis < 3; ++axis) {
+    const bool whole = axis == 0 ? whole_x : axis == 1 ? whole_y : whole_z;
+    if (!whole && range > width_[axis] * (1.0 + 1e-12)) {
+      throw std::invalid_argument("CellGrid::cells_near: range exceeds the cell width");
+    }
+  }
+  std::vector<std::int32_t> zs;
+  std::vector<std::int32_t> xs;
+  covered_cells(point.z() - range, point.z() + range, width_[2], counts_[2], whole_z, zs);
+
+  const auto visit_layer = [&](std::int32_t cy, double shift) {
+    covered_cells(point.x() - shift - range, point.x() - shift + range, width_[0], counts_[0], whole_x, xs);
+    for (const std::int32_t cz : zs) {
+      for (const std::int32_t cx : xs) cells.push_back(flat_index(cx, cy, cz));
+    }
+  };
+
+  if (whole_y) {
+    for (std::int32_t cy = 0; cy < counts_[1]; ++cy) visit_layer(cy, 0.0);
+    return;
+  }
+  const auto first = static_cast<std::int32_t>(std::floor((point.y() - range) / width_[1]));
+  const auto last = static_cast<std::int32_t>(std::floor((point.y() + range) / width_[1]));
+  for (std::int32_t cy = first; cy <= last; ++cy) {
+    // The layer above the box (cy >= count) is the bottom layer shifted by +Delta, the one
+    // below is the top layer shifted by -Delta.
+    const std::int32_t image = cy < 0 ? -1 : (cy >= counts_[1] ? 1 : 0);
+    visit_layer(cy - image * counts_[1], image * box.offset());
+  }
+}
+
+}  // namespace thicket::physics

@@ -1,0 +1,60 @@
+#include "thicket/physics/compression_packer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "thicket/physics/lees_edwards_box.hpp"
+#include "thicket/physics/overlap_relaxation.hpp"
+
+namespace thicket::physics {
+
+CompressedPacking CompressionPacker::pack(std::span<const double> diameters, const Vec3& box_size) const {
+  double solid = 0.0;
+  for (const double d : diameters) solid += std::numbers::pi / 6.0 * d * d * d;
+  const double target = solid / box_size.prod();
+  const double start = std::min(target, start_volume_fraction);
+  // Diameters scale as the cube root of the volume fraction.
+  double scale = std::cbrt(start / target);
+  std::vector<double> scaled(diameters.begin(), diameters.end());
+  for (double& d : scaled) d *= scale;
+  CompressedPacking packing{RandomInsertionPacker(seed_).pack(scaled, box_size), 0.0};
+  std::vector<Vec3>& centres = packing.centres;
+
+  const LeesEdwardsBox box(box_size, 0.0);
+  OverlapRelaxation::Settings settings;
+  settings.tolerance = tolerance;
+  const OverlapRelaxation relaxation(settings);
+  std::vector<double> radii(diameters.size());
+  for (std::size_t k = 0; k < radii.size(); ++k) radii[k] = 0.5 * scale * diameters[k];
+  const double growth = std::cbrt(1.02);
+  while (scale < 1.0) {
+    scale = std::min(1.0, scale * growth);
+    for (std::size_t k = 0; k < radii.size(); ++k) radii[k] = 0.5 * scale * diameters[k];
+    const RelaxationResult result = relaxation.relax(centres, radii, box);
+    if (!result.converged) {
+      std::ostringstream message;
+      message << "the growing packing jammed at volume fraction " << target * scale * scale * scale
+              << " (largest overlap " << result.max_overlap_fraction << " of a diameter after "
+              << result.iterations << " relaxation steps)";
+      throw PackingError(message.str());
+    }
+    packing.max_overlap_fraction = result.max_overlap_fraction;
+  }
+  // Below jamming the overlaps can go to zero; above it they stay. Take what a bounded polish
+  // reaches, unless it made the worst overlap larger.
+  if (packing.max_overlap_fraction <= polish_tolerance) return packing;
+  OverlapRelaxation::Settings polish = settings;
+  polish.tolerance = polish_tolerance;
+  polish.max_iterations = 20000;
+  std::vector<Vec3> polished = centres;
+  const RelaxationResult result = OverlapRelaxation(polish).relax(polished, radii, box);
+  if (result.max_overlap_fraction < packing.max_overlap_fraction) {
+    centres = std::move(polished);
+    packing.max_overlap_fraction = result.max_overlap_fraction;
+  }
+  return packing;
+}
+
+}  // namespace thicket::physics

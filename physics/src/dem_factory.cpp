@@ -1,0 +1,233 @@
+// Turns a validated scene into a DemModule.
+#include <algorithm>
+#include <numbers>
+#include <numeric>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "thicket/framework/simulation_error.hpp"
+#include "thicket/physics/compression_packer.hpp"
+#include "thicket/physics/contact_force.hpp"
+#include "thicket/physics/dem_scene.hpp"
+#include "thicket/physics/final_state.hpp"
+#include "thicket/physics/random_insertion_packer.hpp"
+#include "thicket/physics/species_mix.hpp"
+#include "thicket/physics/stokes_drag.hpp"
+#include "thicket/physics/timestep_rule.hpp"
+
+namespace thicket::physics {
+namespace {
+
+using Facts = std::vector<std::pair<std::string, std::string>>;
+
+std::string number(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+// The particles before masses, the box they live in, and the key that set the box (for errors).
+struct InitialState {
+  std::vector<ParticleSeed> seeds;
+  Vec3 box_size = Vec3::Ones();
+  double shear_offset = 0.0;
+  const Settings* box_owner = nullptr;
+  std::string box_key;
+};
+
+InitialState packed_state(const Settings& scene, const Settings& particles, Facts& facts) {
+  // Species ascending by diameter, each with its volume share.
+  std::vector<double> diameters = particles.reals("diameters");
+  std::vector<double> ratios = particles.has("volume_ratio") ? particles.reals("volume_ratio")
+                                                             : std::vector<double>(diameters.size(), 1.0);
+  std::vector<std::size_t> order(diameters.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return diameters[a] < diameters[b]; });
+  std::vector<double> sorted_diameters;
+  std::vector<double> sorted_ratios;
+  for (const std::size_t k : order) {
+    sorted_diameters.push_back(diameters[k]);
+    sorted_ratios.push_back(ratios[k]);
+  }
+  const auto total = static_cast<std::size_t>(particles.integer("count"));
+  const std::vector<std::size_t> counts = species_counts(total, sorted_diameters, sorted_ratios);
+  const double phi = scene.real("volume_fraction");
+  const double side = cubic_box_side(counts, sorted_diameters, phi);
+
+  std::vector<double> per_sphere;
+  for (std::size_t k = 0; k < counts.size(); ++k) per_sphere.insert(per_sphere.end(), counts[k], sorted_diameters[k]);
+
+  InitialState state;
+  state.box_size = Vec3::Constant(side);
+  state.box_owner = &particles;
+  state.box_key = "count";
+  const auto seed = static_cast<std::uint64_t>(scene.integer("seed"));
+  std::vector<Vec3> centres;
+  const bool dilute = phi <= RandomInsertionPacker::reachable_volume_fraction;
+  std::string packing;
+  try {
+    if (dilute) {
+      centres = RandomInsertionPacker(seed).pack(per_sphere, state.box_size);
+      packing = "random sequential insertion, seed " + std::to_string(seed);
+    } else {
+      CompressedPacking compressed = CompressionPacker(seed).pack(per_sphere, state.box_size);
+      centres = std::move(compressed.centres);
+      packing = "growth from random insertion with FIRE relaxation, seed " + std::to_string(seed) +
+                ", largest overlap " + number(compressed.max_overlap_fraction) + " of a diameter";
+    }
+  } catch (const PackingError& error) {
+    scene.fail("volume_fraction", "a volume fraction the packing reaches with seed " + std::to_string(seed) +
+                                      " (try another seed or a lower volume_fraction)",
+               number(phi) + " (" + error.what() + ")");
+  }
+  // Start in the imposed flow: the affine velocity and the fluid's rotation.
+  const SimpleShearFlow flow{scene.section("flow").real("shear_rate")};
+  state.seeds.resize(total);
+  for (std::size_t k = 0; k < total; ++k) {
+    state.seeds[k] = {k, per_sphere[k], centres[k], flow.velocity_at(centres[k]), flow.angular_velocity()};
+  }
+  std::ostringstream species;
+  species << total << " (";
+  for (std::size_t k = 0; k < counts.size(); ++k) species << (k ? ", " : "") << counts[k] << " of d = " << sorted_diameters[k];
+  species << ")";
+  facts.emplace_back("particles", species.str());
+  facts.emplace_back("packing", packing);
+  return state;
+}
+
+InitialState explicit_state(const Settings& scene, const Settings& particles, Facts& facts) {
+  InitialState state;
+  state.box_owner = &scene.section("box");
+  state.box_key = "size";
+  state.box_size = state.box_owner->vector3("size");
+  std::uint64_t id = 0;
+  for (const Settings& item : particles.sections("explicit")) {
+    state.seeds.push_back({id++, item.real("diameter"), item.vector3("position"), item.vector3("velocity"),
+                           item.vector3("angular_velocity")});
+  }
+  facts.emplace_back("particles", std::to_string(state.seeds.size()) + " (explicit)");
+  return state;
+}
+
+InitialState restart_state(const Settings& particles, Facts& facts) {
+  const std::string path = particles.text("from");
+  InitialState state;
+  try {
+    FinalState final_state = read_final_state(path);
+    state.seeds = std::move(final_state.particles);
+    state.box_size = final_state.box_size;
+    state.shear_offset = final_state.shear_offset;
+  } catch (const std::exception& error) {
+    particles.fail("from", "a thicket output file with a /final/ state", error.what());
+  }
+  if (state.seeds.empty()) particles.fail("from", "a /final/ state with particles", "none");
+  if (!(state.box_size.minCoeff() > 0.0)) particles.fail("from", "a positive /final/box_size", "not positive");
+  for (const ParticleSeed& seed : state.seeds) {
+    if (!(seed.diameter > 0.0) || !seed.position.allFinite() || !seed.velocity.allFinite()) {
+      particles.fail("from", "finite positions and velocities and positive diameters in /final/",
+                     "bad values for particle " + std::to_string(seed.id));
+    }
+  }
+  state.box_owner = &particles;
+  state.box_key = "from";
+  facts.emplace_back("particles", std::to_string(state.seeds.size()) + " (from " + path + ")");
+  return state;
+}
+
+double smallest_diameter(const std::vector<ParticleSeed>& seeds) {
+  double d = seeds.front().diameter;
+  for (const ParticleSeed& seed : seeds) d = std::min(d, seed.diameter);
+  return d;
+}
+
+}  // namespace
+
+std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
+  const Settings& particles_settings = scene.section("particles");
+  const Settings& flow = scene.section("flow");
+  const Settings& integrator = scene.section("integrator");
+  const Settings& forces = scene.section("forces");
+  const double shear_rate = flow.real("shear_rate");
+  const double viscosity = scene.section("fluid").real("viscosity");
+
+  Facts facts;
+  InitialState initial = particles_settings.has("count")      ? packed_state(scene, particles_settings, facts)
+                         : particles_settings.has("explicit") ? explicit_state(scene, particles_settings, facts)
+                                                              : restart_state(particles_settings, facts);
+  const double d_s = smallest_diameter(initial.seeds);
+
+  // St = rho gdot d_s^2 / eta_f (docs/physics.md, "Units").
+  const double density = flow.has("stokes_number")
+                             ? flow.real("stokes_number") * viscosity / (shear_rate * d_s * d_s)
+                             : particles_settings.real("density");
+  ParticleSystem particles = make_particles(initial.seeds, density);
+  double solid = 0.0;
+  for (const double a : particles.radius) solid += (4.0 / 3.0) * std::numbers::pi * a * a * a;
+  facts.emplace_back("volume_fraction", number(solid / initial.box_size.prod()));
+  facts.emplace_back("density", number(density));
+  if (shear_rate > 0.0) facts.emplace_back("stokes_number", number(density * shear_rate * d_s * d_s / viscosity));
+
+  std::vector<std::unique_ptr<ForceTerm>> terms;
+  TimescaleInputs scales_in;
+  scales_in.smallest_mass = *std::min_element(particles.mass.begin(), particles.mass.end());
+  scales_in.smallest_diameter = d_s;
+  scales_in.shear_rate = shear_rate;
+  if (forces.has("contact")) {
+    const Settings& contact = forces.section("contact");
+    const ContactParameters parameters{contact.real("stiffness"), contact.real("damping")};
+    terms.push_back(std::make_unique<ContactForce>(parameters));
+    scales_in.contact_stiffness = parameters.stiffness;
+    scales_in.contact_damping = parameters.damping;
+  }
+  if (forces.has("drag")) {
+    terms.push_back(std::make_unique<StokesDrag>(viscosity));
+    scales_in.drag_viscosity = viscosity;
+  }
+
+  const std::vector<Timescale> scales = model_timescales(scales_in);
+  const std::optional<double> fixed =
+      integrator.is_auto("timestep") ? std::nullopt : std::optional<double>(integrator.real("timestep"));
+  const TimestepChoice choice = choose_timestep(scales, fixed, integrator.real("safety"));
+  if (fixed && choice.stable_limit && *fixed > *choice.stable_limit && !integrator.boolean("allow_unstable")) {
+    integrator.fail("timestep",
+                    "timestep <= " + number(*choice.stable_limit) + " (the stability limit set by the " +
+                        choice.stable_limit_scale + "; use auto, a smaller step, or integrator.allow_unstable: true)",
+                    number(*fixed));
+  }
+  for (const Timescale& scale : scales) facts.emplace_back(scale.key, number(scale.value) + " (" + scale.name + ")");
+  facts.emplace_back("timestep", number(choice.timestep));
+  facts.emplace_back("timestep_rule", choice.automatic ? "auto: safety " + number(integrator.real("safety")) +
+                                                             " x " + number(choice.limiting_fraction) + " x the " +
+                                                             choice.limiting_scale
+                                                       : "fixed");
+  if (choice.stable_limit) {
+    facts.emplace_back("timestep_limit", number(*choice.stable_limit) + " (" + choice.stable_limit_scale + ")");
+  }
+
+  DemOptions options;
+  options.timestep = choice.timestep;
+  options.fluid_viscosity = viscosity;
+  options.facts = std::move(facts);
+  const bool has_pair_term = forces.has("contact");
+  if (has_pair_term) {
+    const double largest = 2.0 * *std::max_element(particles.radius.begin(), particles.radius.end());
+    const double needed = 2.0 * (largest + options.neighbour_skin * d_s);
+    if (initial.box_size.minCoeff() < needed) {
+      initial.box_owner->fail(initial.box_key,
+                              "a box at least " + number(needed) +
+                                  " wide (twice the largest diameter plus the neighbour skin) for periodic contacts",
+                              "smallest side " + number(initial.box_size.minCoeff()));
+    }
+  }
+  try {
+    return std::make_unique<DemModule>(std::move(particles), LeesEdwardsBox(initial.box_size, shear_rate, initial.shear_offset),
+                                       std::move(terms), std::move(options));
+  } catch (const SimulationError& error) {
+    scene.fail("particles", "an initial state within the blow-up bounds", error.what());
+  }
+}
+
+}  // namespace thicket::physics

@@ -1,0 +1,134 @@
+#include "thicket/physics/dem_module.hpp"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+#include "thicket/framework/simulation_error.hpp"
+#include "thicket/physics/final_state.hpp"
+
+namespace thicket::physics {
+
+Mat3 kinetic_stress(const ParticleSystem& particles, const LeesEdwardsBox& box) {
+  const SimpleShearFlow flow = box.flow();
+  Mat3 sum = Mat3::Zero();
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const Vec3 peculiar = particles.velocity[k] - flow.velocity_at(particles.position[k]);
+    sum += particles.mass[k] * peculiar * peculiar.transpose();
+  }
+  return -sum / box.volume();
+}
+
+DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<std::unique_ptr<ForceTerm>> terms,
+                     DemOptions options)
+    : particles_(std::move(particles)),
+      box_(std::move(box)),
+      terms_(std::move(terms)),
+      integrator_(options.timestep),
+      options_(std::move(options)) {
+  for (std::size_t k = 0; k < particles_.size(); ++k) box_.wrap(particles_.position[k], particles_.velocity[k]);
+  std::optional<double> reach;
+  for (const auto& term : terms_) {
+    if (const auto term_reach = term->pair_reach()) reach = std::max(reach.value_or(0.0), *term_reach);
+  }
+  if (reach && !particles_.radius.empty()) {
+    const double smallest_diameter = 2.0 * *std::min_element(particles_.radius.begin(), particles_.radius.end());
+    neighbours_.emplace(*reach, options_.neighbour_skin * smallest_diameter);
+    neighbours_->build(particles_.position, particles_.radius, box_);
+  }
+  evaluate_forces();
+  check_state();
+}
+
+ForceContext DemModule::force_context() const {
+  return ForceContext{box_, neighbours_ ? neighbours_->pairs() : std::span<const NeighbourPair>{},
+                      integrator_.timestep()};
+}
+
+void DemModule::evaluate_forces() {
+  particles_.clear_forces();
+  const ForceContext context = force_context();
+  for (const auto& term : terms_) term->add_forces(context, particles_);
+}
+
+void DemModule::check_state() const {
+  const BlowUpGuard guard(options_.bounds, clock_);
+  guard.check_particles(particles_, box_.flow(), integrator_.timestep());
+  for (const auto& term : terms_) term->check_bounds(guard, particles_);
+}
+
+void DemModule::step() {
+  integrator_.kick(particles_);
+  // The half-step velocities are the ones the drift uses: count them before wrapping changes v_x.
+  if (neighbours_) neighbours_->add_displacements(particles_.velocity, integrator_.timestep());
+  integrator_.drift(particles_, box_);
+  if (neighbours_ && neighbours_->needs_rebuild(box_)) neighbours_->build(particles_.position, particles_.radius, box_);
+  evaluate_forces();
+  integrator_.kick(particles_);
+
+  ++clock_.step;
+  // From the step count, not summed, so the clock does not drift over millions of steps.
+  clock_.time = static_cast<double>(clock_.step) * integrator_.timestep();
+  clock_.strain = box_.shear_rate() * clock_.time;
+  check_state();
+}
+
+void DemModule::advance(std::int64_t steps) {
+  if (steps < 0) throw std::invalid_argument("DemModule::advance: negative step count");
+  for (std::int64_t s = 0; s < steps; ++s) step();
+}
+
+const SnapshotView& DemModule::snapshot(Needs needs) {
+  view_ = SnapshotView{};
+  view_.clock = clock_;
+  view_.provided = needs;
+  view_.box = box_.view();
+  view_.timestep = integrator_.timestep();
+  view_.fluid_viscosity = options_.fluid_viscosity;
+  view_.ids = particles_.id;
+  view_.radii = particles_.radius;
+  view_.species = particles_.species;
+  if (needs.has(Need::positions)) view_.positions = particles_.position;
+  if (needs.has(Need::velocities)) {
+    view_.velocities = particles_.velocity;
+    view_.angular_velocities = particles_.angular_velocity;
+  }
+  // Contacts and stress come from the stored last force evaluation: nothing is recomputed,
+  // so a snapshot cannot change the trajectory.
+  const ForceContext context = force_context();
+  if (needs.has(Need::contacts)) {
+    contact_records_.clear();
+    for (const auto& term : terms_) term->describe_contacts(contact_records_);
+    view_.contacts = contact_records_;
+  }
+  if (needs.has(Need::stress)) {
+    stress_ = StressParts{};
+    for (const auto& term : terms_) term->add_stress(context, particles_, stress_);
+    stress_.kinetic = kinetic_stress(particles_, box_);
+    view_.stress = &stress_;
+  }
+  return view_;
+}
+
+void DemModule::write_state(Sink& group) const { write_final_state(group, particles_, box_, clock_); }
+
+std::vector<std::pair<std::string, std::string>> DemModule::facts() const {
+  std::vector<std::pair<std::string, std::string>> facts = options_.facts;
+  std::ostringstream terms;
+  for (std::size_t t = 0; t < terms_.size(); ++t) terms << (t ? ", " : "") << terms_[t]->name();
+  facts.emplace_back("force_terms", terms_.empty() ? "none" : terms.str());
+  std::ostringstream box;
+  box << box_.size().x() << " x " << box_.size().y() << " x " << box_.size().z()
+      << " (Lees-Edwards offset " << box_.offset() << ")";
+  facts.emplace_back("box", box.str());
+  if (neighbours_) {
+    std::ostringstream list;
+    list << "Verlet list, skin " << neighbours_->skin() << ", built " << neighbours_->builds() << " times so far";
+    facts.emplace_back("neighbour_list", list.str());
+  } else {
+    facts.emplace_back("neighbour_list", "none (no pair term)");
+  }
+  return facts;
+}
+
+}  // namespace thicket::physics

@@ -1,0 +1,150 @@
+// The DEM's scene keys and force terms, declared once.
+#include <memory>
+#include <sstream>
+#include <string>
+#include <utility>
+
+#include "thicket/physics/dem_scene.hpp"
+#include "thicket/physics/compression_packer.hpp"
+#include "thicket/physics/random_insertion_packer.hpp"
+
+namespace thicket::physics {
+namespace {
+
+ParameterSpec declare(std::string name, ParameterType type, std::string doc, std::string default_value = "") {
+  ParameterSpec spec;
+  spec.name = std::move(name);
+  spec.type = type;
+  spec.doc = std::move(doc);
+  spec.default_value = std::move(default_value);
+  return spec;
+}
+
+ParameterSpec above(ParameterSpec spec, double min, bool inclusive) {
+  spec.bounds.min = min;
+  spec.bounds.min_inclusive = inclusive;
+  return spec;
+}
+
+ParameterSpec below(ParameterSpec spec, double max, bool inclusive) {
+  spec.bounds.max = max;
+  spec.bounds.max_inclusive = inclusive;
+  return spec;
+}
+
+ParameterSpec required(ParameterSpec spec) {
+  spec.required = true;
+  return spec;
+}
+
+ParameterSpec of(ParameterSpec spec, std::shared_ptr<const ParameterSchema> section) {
+  spec.section = std::move(section);
+  return spec;
+}
+
+ParameterSpec at_least(ParameterSpec spec, std::size_t items) {
+  spec.min_items = items;
+  return spec;
+}
+
+constexpr bool inclusive = true;
+constexpr bool exclusive = false;
+
+std::shared_ptr<const ParameterSchema> explicit_particle_schema() {
+  auto item = std::make_shared<ParameterSchema>("explicit particle", "one sphere placed by hand");
+  item->add(required(declare("position", ParameterType::vector3, "centre [x, y, z] inside the box (length units d_s)")));
+  item->add(required(above(declare("diameter", ParameterType::real, "diameter (length units d_s)"), 0.0, exclusive)));
+  item->add(declare("velocity", ParameterType::vector3, "initial lab-frame velocity", "[0, 0, 0]"));
+  item->add(declare("angular_velocity", ParameterType::vector3, "initial angular velocity", "[0, 0, 0]"));
+  return item;
+}
+
+std::shared_ptr<const ParameterSchema> particles_schema() {
+  auto particles = std::make_shared<ParameterSchema>(
+      "particles", "the spheres: a number to pack (count), a list (explicit), or a previous run's final state (from)");
+  particles->add(above(declare("count", ParameterType::integer,
+                               "number of spheres to pack randomly in a cube sized by volume_fraction"),
+                       1.0, inclusive));
+  particles->add(at_least(above(declare("diameters", ParameterType::real_list,
+                                        "the species' diameters with count (length units: the smallest is d_s)",
+                                        "[1, 1.4]"),
+                                0.0, exclusive),
+                          1));
+  particles->add(at_least(above(declare("volume_ratio", ParameterType::real_list,
+                                        "total volume of each species, relative, same length as diameters "
+                                        "(default: equal volumes)"),
+                                0.0, exclusive),
+                          1));
+  particles->add(at_least(of(declare("explicit", ParameterType::section_list,
+                                     "spheres given one by one (needs a top-level box)"),
+                             explicit_particle_schema()),
+                          1));
+  particles->add(declare("from", ParameterType::path,
+                         "a previous run's output file (.h5): start from its /final/ state and box"));
+  particles->add(above(declare("density", ParameterType::real,
+                               "particle density rho (mass units eta_f d_s / gdot); or set flow.stokes_number", "1"),
+                       0.0, exclusive));
+  particles->exactly_one_of({"count", "explicit", "from"});
+  return particles;
+}
+
+}  // namespace
+
+std::vector<ParameterSpec> dem_scene_parameters() {
+  std::vector<ParameterSpec> specs;
+  specs.push_back(required(of(declare("particles", ParameterType::section, "the spheres"), particles_schema())));
+
+  auto box = std::make_shared<ParameterSchema>("box", "the periodic Lees-Edwards box, for particles.explicit");
+  box->add(required(above(declare("size", ParameterType::vector3, "[Lx, Ly, Lz]: flow, gradient, vorticity"), 0.0,
+                          exclusive)));
+  specs.push_back(of(declare("box", ParameterType::section, "the box, required with particles.explicit"), box));
+
+  std::ostringstream phi_doc;
+  phi_doc << "solid volume fraction phi of the packed cube, with particles.count: random insertion up to "
+          << RandomInsertionPacker::reachable_volume_fraction << ", growth with FIRE relaxation up to "
+          << CompressionPacker::reachable_volume_fraction;
+  specs.push_back(
+      below(above(declare("volume_fraction", ParameterType::real, phi_doc.str()), 0.0, exclusive), 0.74, exclusive));
+
+  auto fluid = std::make_shared<ParameterSchema>("fluid", "the suspending fluid");
+  fluid->add(above(declare("viscosity", ParameterType::real, "eta_f (the viscosity unit)", "1"), 0.0, exclusive));
+  specs.push_back(of(declare("fluid", ParameterType::section, "the suspending fluid", "{}"), fluid));
+
+  auto flow = std::make_shared<ParameterSchema>("flow", "the imposed simple shear u = gdot y x_hat");
+  flow->add(above(declare("shear_rate", ParameterType::real, "gdot (the inverse time unit); 0: no flow", "1"), 0.0,
+                  inclusive));
+  flow->add(above(declare("stokes_number", ParameterType::real,
+                          "St = rho gdot d_s^2 / eta_f, sets the density instead of particles.density"),
+                  0.0, exclusive));
+  specs.push_back(of(declare("flow", ParameterType::section, "the imposed shear flow", "{}"), flow));
+
+  auto integrator = std::make_shared<ParameterSchema>("integrator", "velocity Verlet");
+  integrator->add(above(declare("timestep", ParameterType::real_or_auto,
+                                "time step; auto = safety * min(t_c/50, 0.1 tau_drag, ...)", "auto"),
+                        0.0, exclusive));
+  integrator->add(below(above(declare("safety", ParameterType::real, "factor on the auto time step", "1"), 0.0,
+                              exclusive),
+                        1.0, inclusive));
+  integrator->add(declare("allow_unstable", ParameterType::boolean,
+                          "accept a fixed timestep above the stability limit (t_c/10, 2 tau_drag)", "false"));
+  specs.push_back(of(declare("integrator", ParameterType::section, "the time integration", "{}"), integrator));
+  return specs;
+}
+
+std::vector<ComponentInfo> dem_force_terms() {
+  auto contact = std::make_shared<ParameterSchema>("contact", "Hookean normal contact, frictionless");
+  contact->add(above(declare("stiffness", ParameterType::real, "normal spring k_n (force per overlap)", "1e4"), 0.0,
+                     exclusive));
+  contact->add(above(declare("damping", ParameterType::real, "normal dashpot gamma_n (force per normal speed)", "0"),
+                     0.0, inclusive));
+  auto drag = std::make_shared<ParameterSchema>("drag", "Stokes drag relative to the imposed flow");
+  return {
+      ComponentInfo{"contact",
+                    "Hookean normal contact F = -k_n delta n, optional normal dashpot; frictionless at this version",
+                    contact},
+      ComponentInfo{"drag", "Stokes drag -3 pi eta_f d (v - u_inf) and torque -pi eta_f d^3 (omega - omega_inf)",
+                    drag},
+  };
+}
+
+}  // namespace thicket::physics

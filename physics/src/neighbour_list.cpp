@@ -1,0 +1,73 @@
+#include "thicket/physics/neighbour_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "thicket/physics/cell_grid.hpp"
+
+namespace thicket::physics {
+
+NeighbourList::NeighbourList(double reach, double skin) : reach_(reach), skin_(skin) {
+  if (!(reach >= 0.0) || !(skin > 0.0)) {
+    throw std::invalid_argument("NeighbourList: reach must be >= 0 and skin > 0");
+  }
+}
+
+void NeighbourList::build(std::span<const Vec3> positions, std::span<const double> radii,
+                          const LeesEdwardsBox& box) {
+  const std::size_t n = positions.size();
+  const double max_radius = radii.empty() ? 0.0 : *std::max_element(radii.begin(), radii.end());
+  const double cutoff = 2.0 * max_radius + reach_ + skin_;
+  if (2.0 * cutoff > box.size().minCoeff()) {
+    throw std::invalid_argument("the box (smallest side " + std::to_string(box.size().minCoeff()) +
+                                ") must be at least twice the neighbour cutoff " + std::to_string(cutoff) +
+                                " (largest diameter + reach + skin) for the minimum-image convention");
+  }
+  CellGrid grid(box.size(), cutoff);
+  for (std::size_t k = 0; k < n; ++k) grid.insert(static_cast<std::uint32_t>(k), positions[k]);
+
+  pairs_.clear();
+  std::vector<std::uint32_t> cells;
+  for (std::size_t a = 0; a < n; ++a) {
+    const auto i = static_cast<std::uint32_t>(a);
+    grid.cells_near(positions[a], cutoff, box, cells);
+    const std::size_t first_new = pairs_.size();
+    for (const std::uint32_t cell : cells) {
+      for (const std::uint32_t j : grid.members(cell)) {
+        if (j <= i) continue;
+        const double listed = radii[i] + radii[j] + reach_ + skin_;
+        if (box.minimum_image(positions[i], positions[j]).branch.squaredNorm() < listed * listed) {
+          pairs_.push_back({i, j});
+        }
+      }
+    }
+    // Sorted by j within each i, so the summation order depends only on the positions at the
+    // build, not on the cell layout.
+    std::sort(pairs_.begin() + static_cast<std::ptrdiff_t>(first_new), pairs_.end(),
+              [](const NeighbourPair& p, const NeighbourPair& q) { return p.j < q.j; });
+  }
+  displacement_.assign(n, Vec3::Zero());
+  max_displacement_ = 0.0;
+  shift_at_build_ = box.travelled_shift();
+  built_ = true;
+  ++builds_;
+}
+
+void NeighbourList::add_displacements(std::span<const Vec3> velocities, double dt) {
+  double max_sq = max_displacement_ * max_displacement_;
+  for (std::size_t k = 0; k < velocities.size(); ++k) {
+    displacement_[k] += velocities[k] * dt;
+    max_sq = std::max(max_sq, displacement_[k].squaredNorm());
+  }
+  max_displacement_ = std::sqrt(max_sq);
+}
+
+bool NeighbourList::needs_rebuild(const LeesEdwardsBox& box) const {
+  if (!built_) return true;
+  const double image_motion = std::abs(box.travelled_shift() - shift_at_build_);
+  return 2.0 * max_displacement_ + image_motion >= skin_;
+}
+
+}  // namespace thicket::physics

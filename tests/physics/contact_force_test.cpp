@@ -1,0 +1,138 @@
+#include "thicket/physics/contact_force.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "test_systems.hpp"
+
+namespace thicket::physics {
+namespace {
+
+using testing::contact_only;
+using testing::head_on_pair;
+using testing::total_momentum;
+
+constexpr double stiffness = 1e4;
+const double sphere_mass = std::numbers::pi / 6.0;  // d = 1, rho = 1
+const double reduced_mass = 0.5 * sphere_mass;
+const double contact_time = std::numbers::pi * std::sqrt(reduced_mass / stiffness);
+
+struct CollisionResult {
+  double duration = 0.0;
+  double relative_speed_after = 0.0;
+  Vec3 momentum_before = Vec3::Zero();
+  Vec3 momentum_after = Vec3::Zero();
+};
+
+// Two spheres, no flow and no drag, from just apart until they separate again.
+CollisionResult collide(double v1, double v2, double damping, double dt) {
+  std::vector<ParticleSeed> seeds = head_on_pair(1e-3, 0.0, Vec3(5, 5, 5));
+  seeds[0].velocity = Vec3(v1, 0, 0);
+  seeds[1].velocity = Vec3(v2, 0, 0);
+  DemOptions options;
+  options.timestep = dt;
+  DemModule module(make_particles(seeds, 1.0), LeesEdwardsBox(Vec3(10, 10, 10), 0.0),
+                   contact_only({stiffness, damping}), options);
+  CollisionResult result;
+  result.momentum_before = total_momentum(module.particles());
+  std::int64_t touching_steps = 0;
+  bool touched = false;
+  for (int s = 0; s < 100000; ++s) {
+    module.advance(1);
+    const bool touching = !module.snapshot(Need::contacts).contacts.empty();
+    touching_steps += touching ? 1 : 0;
+    touched = touched || touching;
+    if (touched && !touching) break;
+  }
+  result.duration = static_cast<double>(touching_steps) * dt;
+  result.momentum_after = total_momentum(module.particles());
+  const auto& v = module.particles().velocity;
+  result.relative_speed_after = v[1].x() - v[0].x();
+  return result;
+}
+
+TEST(ContactForce, HeadOnCollisionLastsTheHookeanHalfPeriod) {
+  // t_c = pi sqrt(m_eff/k_n); the contact is seen at the sampled steps, so the measured
+  // duration is within one step of it (Verlet's period error, O((omega dt)^2) ~ 1e-5 here, is
+  // far below a step).
+  const double dt = contact_time / 200.0;
+  const CollisionResult result = collide(0.1, -0.1, 0.0, dt);
+  EXPECT_NEAR(result.duration, contact_time, dt);
+}
+
+TEST(ContactForce, CollisionConservesMomentumToRoundOff) {
+  // Forces are applied as f and exactly -f on equal masses: the total changes only by the
+  // rounding of the velocity updates, a few ulps of |v| ~ 0.15 per step over ~220 steps.
+  const double dt = contact_time / 200.0;
+  const CollisionResult result = collide(0.15, -0.05, 0.0, dt);
+  EXPECT_NEAR((result.momentum_after - result.momentum_before).norm(), 0.0, 1e-13);
+  EXPECT_GT(std::abs(result.relative_speed_after), 0.0);
+}
+
+TEST(ContactForce, UndampedCollisionIsElasticAndDashpotGivesTheLinearRestitution) {
+  // Linear spring-dashpot (e.g. Schaefer, Dippel & Wolf 1996): zeta = gamma/(2 sqrt(m_eff k)),
+  // e = exp(-pi zeta / sqrt(1 - zeta^2)), contact until the overlap returns to zero.
+  // The force switches on between samples and the dashpot sees half-step velocities, both
+  // O(omega dt) = pi/1000 effects: tolerance 1% on e.
+  const double dt = contact_time / 1000.0;
+  const CollisionResult elastic = collide(0.1, -0.1, 0.0, dt);
+  EXPECT_NEAR(elastic.relative_speed_after / 0.2, 1.0, 1e-2);
+
+  const double zeta = 0.2;
+  const double damping = 2.0 * zeta * std::sqrt(reduced_mass * stiffness);
+  const CollisionResult damped = collide(0.1, -0.1, damping, dt);
+  const double restitution = std::exp(-std::numbers::pi * zeta / std::sqrt(1.0 - zeta * zeta));
+  EXPECT_NEAR(damped.relative_speed_after / 0.2, restitution, 1e-2);
+  EXPECT_NEAR(damped.duration, contact_time / std::sqrt(1.0 - zeta * zeta), 2.0 * dt);
+}
+
+TEST(ContactForce, NewtonsThirdLawHoldsExactlyAlsoForUnequalSpheresThroughTheImage) {
+  // An overlapping pair of unequal spheres across the sheared y boundary, moving: the force
+  // on j is the bitwise negation of the force on i.
+  const std::vector<ParticleSeed> seeds{
+      ParticleSeed{0, 1.0, Vec3(2.0, 0.1, 3.0), Vec3(0.3, -0.2, 0.1), Vec3::Zero()},
+      ParticleSeed{1, 1.4, Vec3(2.0 + 0.35 + 1.7, 9.2, 3.1), Vec3(-0.1, 0.4, 0.0), Vec3::Zero()}};
+  ParticleSystem particles = make_particles(seeds, 1.0);
+  const LeesEdwardsBox box(Vec3(10, 10, 10), 1.0, 1.7);
+  const std::vector<NeighbourPair> pairs{{0, 1}};
+  ContactForce contact({stiffness, 30.0});
+  contact.add_forces(ForceContext{box, pairs, 1e-4}, particles);
+  ASSERT_EQ(contact.contacts().size(), 1u);
+  EXPECT_EQ(contact.contacts()[0].separation.image[1], -1);
+  EXPECT_GT(particles.force[0].norm(), 0.0);
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(particles.force[0][c], -particles.force[1][c]);
+  // Repulsive: the force on i points away from j.
+  EXPECT_LT(particles.force[0].dot(contact.contacts()[0].separation.branch), 0.0);
+}
+
+TEST(ContactForce, ManyBodyForcesSumToZero) {
+  std::mt19937_64 engine(9);
+  std::vector<ParticleSeed> seeds;
+  for (std::uint64_t k = 0; k < 400; ++k) {
+    seeds.push_back({k, k % 2 ? 1.0 : 1.4,
+                     Vec3(testing::unit_random(engine) * 8, testing::unit_random(engine) * 8,
+                          testing::unit_random(engine) * 8),
+                     Vec3(testing::unit_random(engine) - 0.5, testing::unit_random(engine) - 0.5, 0.0), Vec3::Zero()});
+  }
+  ParticleSystem particles = make_particles(seeds, 1.0);
+  const LeesEdwardsBox box(Vec3(8, 8, 8), 1.0, 2.9);
+  NeighbourList list(0.0, 0.3);
+  list.build(particles.position, particles.radius, box);
+  ContactForce contact({stiffness, 10.0});
+  contact.add_forces(ForceContext{box, list.pairs(), 1e-4}, particles);
+  Vec3 sum = Vec3::Zero();
+  double magnitude = 0.0;
+  for (const Vec3& f : particles.force) {
+    sum += f;
+    magnitude += f.norm();
+  }
+  EXPECT_GT(contact.contacts().size(), 100u);
+  // Each pair contributes f and -f exactly; the total is the rounding of the summation.
+  EXPECT_LT(sum.norm(), 1e-13 * magnitude);
+}
+
+}  // namespace
+}  // namespace thicket::physics

@@ -1,0 +1,200 @@
+// The scene keys, their cross checks and the factory, as a user's YAML reaches them.
+#include "thicket/physics/dem_scene.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
+
+#include "thicket/framework/config_error.hpp"
+#include "thicket/framework/hdf5_output.hpp"
+#include "thicket/framework/memory_sink.hpp"
+#include "thicket/framework/scene.hpp"
+#include "thicket/physics/components.hpp"
+#include "thicket/physics/compression_packer.hpp"
+
+namespace thicket::physics {
+namespace {
+
+class DemScene : public ::testing::Test {
+ protected:
+  DemScene() { register_components(registry_); }
+
+  // Validated and checked, as load_scene does it.
+  Settings scene(const std::string& yaml) {
+    const SettingsBuilder builder("scene.yaml", ::testing::TempDir());
+    Settings settings = builder.build(YAML::Load(yaml), scene_schema(registry_));
+    registry_.check_scene(settings);
+    return settings;
+  }
+
+  // The key path of the ConfigError the scene raises (checks or factory); "" if none.
+  std::string error_key(const std::string& yaml) {
+    try {
+      const Settings settings = scene(yaml);
+      (void)registry_.make_physics(settings);
+    } catch (const ConfigError& error) {
+      last_message_ = error.what();
+      return error.key_path();
+    }
+    return "";
+  }
+
+  Registry registry_;
+  std::string last_message_;
+};
+
+const std::string run = "run: {steps: 10}\n";
+
+TEST_F(DemScene, QuickstartLikeSceneBuildsTheReferenceMix) {
+  const Settings settings = scene(run + R"(
+seed: 3
+particles: {count: 1872}
+volume_fraction: 0.3
+flow: {shear_rate: 1.0, stokes_number: 0.1}
+forces: {contact: {stiffness: 1.0e4}, drag: {}}
+)");
+  const auto module = make_dem_module(settings);
+  ASSERT_EQ(module->particle_count(), 1872u);
+  std::size_t small = 0;
+  for (const std::uint8_t s : module->particles().species) small += s == 0;
+  EXPECT_EQ(small, 1372u);
+  // St = rho gdot d^2 / eta: rho = 0.1, so the small sphere's mass is 0.1 pi / 6.
+  EXPECT_NEAR(*std::min_element(module->particles().mass.begin(), module->particles().mass.end()),
+              0.1 * std::numbers::pi / 6.0, 1e-15);
+  // auto: t_c / 50 with m_eff = m_s / 2 (smaller than 0.1 tau_drag here).
+  const double t_c = std::numbers::pi * std::sqrt(0.05 * std::numbers::pi / 6.0 / 1e4);
+  EXPECT_NEAR(module->timestep(), t_c / 50.0, 1e-15);
+  bool reports_timestep = false;
+  for (const auto& [key, value] : module->facts()) reports_timestep = reports_timestep || key == "timestep";
+  EXPECT_TRUE(reports_timestep);
+  module->advance(10);
+  EXPECT_EQ(module->clock().step, 10);
+}
+
+TEST_F(DemScene, DenseCountsAreGrownAndStartWithinTheOverlapTolerance) {
+  const auto module = make_dem_module(scene(run + "seed: 2\nparticles: {count: 150}\nvolume_fraction: 0.55\n"
+                                                  "forces: {contact: {}, drag: {}}\n"));
+  const SnapshotView& view = module->snapshot(Need::contacts);
+  double worst = 0.0;
+  for (const ContactRecord& c : view.contacts) {
+    worst = std::max(worst, c.overlap / (2.0 * std::min(view.radii[c.i], view.radii[c.j])));
+  }
+  EXPECT_LE(worst, CompressionPacker::tolerance);
+  double solid = 0.0;
+  for (const double a : view.radii) solid += 4.0 / 3.0 * std::numbers::pi * a * a * a;
+  EXPECT_NEAR(solid / view.box.volume(), 0.55, 1e-12);
+}
+
+TEST_F(DemScene, CrossKeyMistakesPointAtTheKey) {
+  EXPECT_EQ(error_key(run + "particles: {count: 100}\n"), "volume_fraction");
+  EXPECT_EQ(error_key(run + "particles: {count: 100}\nvolume_fraction: 0.7\n"), "volume_fraction");
+  EXPECT_NE(last_message_.find("0.64"), std::string::npos) << last_message_;
+  EXPECT_EQ(error_key(run + "particles: {count: 100, density: 2}\nvolume_fraction: 0.3\nflow: {stokes_number: 0.1}\n"),
+            "flow.stokes_number");
+  EXPECT_EQ(error_key(run + "particles: {count: 100}\nvolume_fraction: 0.3\nflow: {shear_rate: 0, stokes_number: 0.1}\n"),
+            "flow.stokes_number");
+  EXPECT_EQ(error_key(run + "particles: {count: 100, diameters: [1, 1.4], volume_ratio: [1]}\nvolume_fraction: 0.3\n"),
+            "particles.volume_ratio");
+  EXPECT_EQ(error_key(run + "particles: {count: 100}\nvolume_fraction: 0.3\nbox: {size: [10, 10, 10]}\n"), "box");
+  EXPECT_EQ(error_key(run + "particles: {explicit: [{position: [1, 1, 1], diameter: 1}]}\n"), "particles.explicit");
+  EXPECT_EQ(error_key(run + "particles: {explicit: [{position: [1, 1, 1], diameter: 1}], diameters: [1]}\n"
+                            "box: {size: [5, 5, 5]}\n"),
+            "particles.diameters");
+  EXPECT_EQ(error_key(run + "particles: {explicit: [{position: [1, 1, 1], diameter: 1},"
+                            " {position: [1, 6, 1], diameter: 1}]}\nbox: {size: [5, 5, 5]}\n"),
+            "particles.explicit[1].position");
+  EXPECT_EQ(error_key(run + "particles: {explicit: [{position: [1, 1, 1], diameter: 1}]}\nbox: {size: [2.5, 5, 5]}\n"
+                            "forces: {contact: {}}\n"),
+            "box.size");
+  EXPECT_EQ(error_key(run + "particles: {from: missing.h5}\n"), "particles.from");
+}
+
+TEST_F(DemScene, AFixedStepAboveTheStabilityLimitIsRefusedUnlessAllowed) {
+  const std::string base = run + "particles: {count: 50}\nvolume_fraction: 0.2\nforces: {contact: {stiffness: 1e4}}\n";
+  // t_c = pi sqrt(m_eff / k) = 0.016 with rho = 1: the limit t_c/10 = 1.6e-3.
+  EXPECT_EQ(error_key(base + "integrator: {timestep: 0.01}\n"), "integrator.timestep");
+  EXPECT_NE(last_message_.find("allow_unstable"), std::string::npos) << last_message_;
+  EXPECT_EQ(error_key(base + "integrator: {timestep: 0.001}\n"), "");
+  EXPECT_EQ(error_key(base + "integrator: {timestep: 0.01, allow_unstable: true}\n"), "");
+}
+
+TEST_F(DemScene, ExplicitParticlesKeepTheirPlacesAndVelocities) {
+  const auto module = make_dem_module(scene(run + R"(
+particles:
+  explicit:
+    - {position: [1, 2, 3], diameter: 1}
+    - {position: [4, 2, 3], diameter: 1.4, velocity: [0.5, 0, 0]}
+box: {size: [6, 6, 6]}
+flow: {shear_rate: 0}
+forces: {contact: {}}
+)"));
+  ASSERT_EQ(module->particle_count(), 2u);
+  EXPECT_EQ(module->particles().position[1], Vec3(4, 2, 3));
+  EXPECT_EQ(module->particles().velocity[1], Vec3(0.5, 0, 0));
+  EXPECT_EQ(module->particles().species[1], 1);
+}
+
+TEST_F(DemScene, AnInitialStateBeyondTheBlowUpBoundsIsAConfigError) {
+  // Two explicit spheres overlapping by 20% of a diameter, beyond the 10% bound.
+  EXPECT_EQ(error_key(run + "particles: {explicit: [{position: [2, 2, 2], diameter: 1},"
+                            " {position: [2.8, 2, 2], diameter: 1}]}\nbox: {size: [5, 5, 5]}\n"
+                            "forces: {contact: {}}\n"),
+            "particles");
+  EXPECT_NE(last_message_.find("step 0"), std::string::npos) << last_message_;
+}
+
+TEST_F(DemScene, ASceneWithoutPairTermsBuildsNoNeighbourList) {
+  const auto module = make_dem_module(scene(run + "particles: {count: 30}\nvolume_fraction: 0.2\nforces: {drag: {}}\n"));
+  EXPECT_EQ(module->neighbour_list(), nullptr);
+  const auto with_contacts =
+      make_dem_module(scene(run + "particles: {count: 30}\nvolume_fraction: 0.2\nforces: {contact: {}}\n"));
+  EXPECT_NE(with_contacts->neighbour_list(), nullptr);
+}
+
+TEST_F(DemScene, RestartContinuesFromTheFinalState) {
+  const std::string yaml = run + "seed: 9\nparticles: {count: 60}\nvolume_fraction: 0.25\n"
+                                 "forces: {contact: {}, drag: {}}\n";
+  auto first = make_dem_module(scene(yaml));
+  first->advance(50);
+  const std::string path = (std::filesystem::path(::testing::TempDir()) / "physics_restart_test.h5").string();
+  {
+    Hdf5Output output(path, Hdf5Output::Mode::overwrite);
+    first->write_state(output.root().group("final"));
+    output.flush();
+  }
+  auto second = make_dem_module(scene(run + "particles: {from: " + path + "}\nforces: {contact: {}, drag: {}}\n"));
+  ASSERT_EQ(second->particle_count(), first->particle_count());
+  for (std::size_t k = 0; k < first->particle_count(); ++k) {
+    EXPECT_EQ(second->particles().id[k], first->particles().id[k]);
+    EXPECT_EQ(second->particles().position[k], first->particles().position[k]);
+    EXPECT_EQ(second->particles().velocity[k], first->particles().velocity[k]);
+    EXPECT_EQ(second->particles().radius[k], first->particles().radius[k]);
+  }
+  EXPECT_EQ(second->box().offset(), first->box().offset());
+  EXPECT_EQ(second->box().size(), first->box().size());
+  std::filesystem::remove(path);
+}
+
+TEST_F(DemScene, FinalStateHasTheDocumentedLayout) {
+  auto module = make_dem_module(scene(run + "particles: {count: 20}\nvolume_fraction: 0.1\nforces: {drag: {}}\n"));
+  module->advance(3);
+  MemorySink sink;
+  module->write_state(sink);
+  EXPECT_EQ(sink.dataset("id").shape, (std::vector<std::size_t>{20}));
+  EXPECT_EQ(sink.dataset("position").shape, (std::vector<std::size_t>{20, 3}));
+  EXPECT_EQ(sink.dataset("velocity").shape, (std::vector<std::size_t>{20, 3}));
+  EXPECT_EQ(sink.dataset("angular_velocity").shape, (std::vector<std::size_t>{20, 3}));
+  EXPECT_EQ(sink.dataset("diameter").shape, (std::vector<std::size_t>{20}));
+  EXPECT_EQ(sink.dataset("box_size").shape, (std::vector<std::size_t>{3}));
+  EXPECT_EQ(std::get<std::int64_t>(sink.attribute("step")), 3);
+  EXPECT_NEAR(std::get<double>(sink.attribute("time")), 3 * module->timestep(), 1e-18);
+  (void)std::get<double>(sink.attribute("shear_offset"));
+  (void)std::get<double>(sink.attribute("strain"));
+}
+
+}  // namespace
+}  // namespace thicket::physics
