@@ -348,6 +348,31 @@ struct Hdf5Output::File {
   std::unique_ptr<GroupSink> root;
 };
 
+namespace {
+
+// HDF5 may write dirty metadata (a dataset's new extent, a new chunk's index entry) whenever
+// its cache evicts, i.e. at any moment between flushes. A process killed then leaves one
+// series of an event extended and another not. With evictions off, metadata reaches the disk
+// only at a flush, so a killed run's file shows exactly the state of its last flush (raw data
+// written since lies beyond the extents on disk and is invisible). The cache then grows only
+// between flushes, which happen at every event.
+void disable_metadata_evictions(hid_t file_access) {
+  H5AC_cache_config_t config;
+  config.version = H5AC__CURR_CACHE_CONFIG_VERSION;
+  if (H5Pget_mdc_config(file_access, &config) < 0) {
+    throw std::runtime_error("cannot read the HDF5 metadata cache configuration");
+  }
+  config.evictions_enabled = false;
+  config.incr_mode = H5C_incr__off;
+  config.flash_incr_mode = H5C_flash_incr__off;
+  config.decr_mode = H5C_decr__off;
+  if (H5Pset_mdc_config(file_access, &config) < 0) {
+    throw std::runtime_error("cannot configure the HDF5 metadata cache");
+  }
+}
+
+}  // namespace
+
 Hdf5Output::Hdf5Output(const std::string& path, Mode mode) : path_(path) {
   hdf5::QuietErrors quiet;
   if (mode == Mode::create_new && path_exists(path)) {
@@ -357,7 +382,9 @@ Hdf5Output::Hdf5Output(const std::string& path, Mode mode) : path_(path) {
   // "file is open for writing" flag, so a file left by a killed run opens without h5clear.
   // EXCL also closes the race between the check above and the creation.
   const unsigned flags = mode == Mode::create_new ? H5F_ACC_EXCL : H5F_ACC_TRUNC;
-  hdf5::FileHandle file(H5Fcreate(path.c_str(), flags, H5P_DEFAULT, H5P_DEFAULT));
+  hdf5::PropertyListHandle access(H5Pcreate(H5P_FILE_ACCESS));
+  disable_metadata_evictions(access.get());
+  hdf5::FileHandle file(H5Fcreate(path.c_str(), flags, H5P_DEFAULT, access.get()));
   if (file.get() < 0) {
     if (mode == Mode::create_new && path_exists(path)) {
       refuse_existing(path);

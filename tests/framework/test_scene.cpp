@@ -220,10 +220,18 @@ TEST_F(SceneTest, MalformedYamlIsReportedAtTheParsersMark) {
     parser_message = error.msg;
   }
   const ConfigError error = load_error(text);
-  expect_in_file(error, parser_mark.line + 1, parser_mark.column + 1, "");
+  // The parser notices the unclosed list only at the next key; the message names the key whose
+  // value holds it.
+  expect_in_file(error, parser_mark.line + 1, parser_mark.column + 1, "run");
   EXPECT_EQ(error.expected(), "valid YAML");
   EXPECT_EQ(error.got(), parser_message);
   EXPECT_GE(error.where().line, 2);  // not before the unclosed list
+}
+
+TEST_F(SceneTest, MalformedYamlInsideAValueNamesThatKey) {
+  const ConfigError error = load_error("run: {steps: 1}\nparticles: {count: 1]\n");
+  EXPECT_EQ(error.key_path(), "particles") << error.what();
+  EXPECT_EQ(error.where().line, 2) << error.what();
 }
 
 TEST_F(SceneTest, TopLevelMustBeAMap) {
