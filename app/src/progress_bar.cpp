@@ -58,6 +58,7 @@ class ProgressBar final : public TimedProgress {
     const double now = elapsed();
     if (now - last_draw_ < 0.2 && fraction < 1.0) return;
     last_draw_ = now;
+    last_fraction_ = fraction;
     constexpr int width = 30;
     const int filled = static_cast<int>(std::lround(std::clamp(fraction, 0.0, 1.0) * width));
     stream_ << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
@@ -65,12 +66,13 @@ class ProgressBar final : public TimedProgress {
             << static_cast<int>(fraction * 100) << "%  " << describe(clock, fraction) << "\x1b[K" << std::flush;
   }
   void finish(const Clock& clock) override {
-    update(clock, 1.0);
+    if (last_fraction_ < 1.0) update(clock, 1.0);
     stream_ << "\n";
   }
 
  private:
   double last_draw_ = -1.0;
+  double last_fraction_ = 0.0;
 };
 
 class ProgressLines final : public TimedProgress {
