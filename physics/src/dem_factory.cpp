@@ -13,6 +13,7 @@
 #include "thicket/physics/contact_force.hpp"
 #include "thicket/physics/dem_scene.hpp"
 #include "thicket/physics/final_state.hpp"
+#include "thicket/physics/lubrication_force.hpp"
 #include "thicket/physics/random_insertion_packer.hpp"
 #include "thicket/physics/species_mix.hpp"
 #include "thicket/physics/stokes_drag.hpp"
@@ -34,6 +35,7 @@ struct InitialState {
   std::vector<ParticleSeed> seeds;
   Vec3 box_size = Vec3::Ones();
   double shear_offset = 0.0;
+  std::vector<TangentialSpring> springs;  // the contact history of a restart
   const Settings* box_owner = nullptr;
   std::string box_key;
 };
@@ -120,6 +122,7 @@ InitialState restart_state(const Settings& particles, Facts& facts) {
     state.seeds = std::move(final_state.particles);
     state.box_size = final_state.box_size;
     state.shear_offset = final_state.shear_offset;
+    state.springs = std::move(final_state.springs);
   } catch (const std::exception& error) {
     particles.fail("from", "a thicket output file with a /final/ state", error.what());
   }
@@ -177,14 +180,56 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
   scales_in.shear_rate = shear_rate;
   if (forces.has("contact")) {
     const Settings& contact = forces.section("contact");
-    const ContactParameters parameters{contact.real("stiffness"), contact.real("damping")};
-    terms.push_back(std::make_unique<ContactForce>(parameters));
+    ContactParameters parameters;
+    parameters.stiffness = contact.real("stiffness");
+    parameters.damping = contact.real("damping");
+    parameters.tangential_ratio = contact.real("tangential_ratio");
+    parameters.friction = contact.real("friction");
+    parameters.critical_load = contact.real("critical_load");
+    parameters.cap = contact.text("cap") == "reduced" ? FrictionCap::reduced : FrictionCap::full;
+    auto contact_term = std::make_unique<ContactForce>(parameters);
+    // A restart continues the springs of /final/contacts (a frictionless term keeps none).
+    try {
+      contact_term->restore_springs(initial.springs);
+    } catch (const std::invalid_argument& error) {
+      particles_settings.fail("from", "a consistent /final/contacts", error.what());
+    }
+    if (contact_term->frictional() && !initial.springs.empty()) {
+      facts.emplace_back("contact_history", std::to_string(initial.springs.size()) +
+                                                " tangential springs continued from " + particles_settings.text("from"));
+    }
+    terms.push_back(std::move(contact_term));
     scales_in.contact_stiffness = parameters.stiffness;
     scales_in.contact_damping = parameters.damping;
   }
   if (forces.has("drag")) {
     terms.push_back(std::make_unique<StokesDrag>(viscosity));
     scales_in.drag_viscosity = viscosity;
+  }
+  double lubrication_reach = 0.0;  // the neighbour reach the lubrication term needs (0 without it)
+  if (forces.has("lubrication")) {
+    const Settings& lubrication = forces.section("lubrication");
+    LubricationParameters parameters;
+    parameters.model = lubrication.text("model") == "full" ? LubricationModel::full : LubricationModel::normal;
+    parameters.viscosity = viscosity;
+    parameters.gap_min = lubrication.real("gap_min");
+    parameters.gap_max = lubrication.real("gap_max");
+    if (!(parameters.gap_min < parameters.gap_max)) {
+      lubrication.fail("gap_min", "gap_min < gap_max (" + number(parameters.gap_max) + ")", number(parameters.gap_min));
+    }
+    const double largest_radius = *std::max_element(particles.radius.begin(), particles.radius.end());
+    auto term = std::make_unique<LubricationForce>(parameters, largest_radius);
+    lubrication_reach = *term->pair_reach();
+    terms.push_back(std::move(term));
+    // tau_v for every pair of the sizes present (species ranks are 0..K-1, one mass per size).
+    scales_in.lubrication = LubricationTimescaleInputs{viscosity, parameters.gap_min,
+                                                       parameters.model == LubricationModel::full};
+    std::vector<SphereSpecies> species;
+    for (std::size_t k = 0; k < particles.size(); ++k) {
+      if (particles.species[k] >= species.size()) species.resize(particles.species[k] + std::size_t{1});
+      species[particles.species[k]] = SphereSpecies{particles.radius[k], particles.mass[k]};
+    }
+    scales_in.species = std::move(species);
   }
 
   const std::vector<Timescale> scales = model_timescales(scales_in);
@@ -211,14 +256,15 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
   options.timestep = choice.timestep;
   options.fluid_viscosity = viscosity;
   options.facts = std::move(facts);
-  const bool has_pair_term = forces.has("contact");
+  const bool has_pair_term = forces.has("contact") || forces.has("lubrication");
   if (has_pair_term) {
     const double largest = 2.0 * *std::max_element(particles.radius.begin(), particles.radius.end());
-    const double needed = 2.0 * (largest + options.neighbour_skin * d_s);
+    const double needed = 2.0 * (largest + lubrication_reach + options.neighbour_skin * d_s);
     if (initial.box_size.minCoeff() < needed) {
       initial.box_owner->fail(initial.box_key,
                               "a box at least " + number(needed) +
-                                  " wide (twice the largest diameter plus the neighbour skin) for periodic contacts",
+                                  " wide (twice the largest diameter plus the lubrication reach and the neighbour "
+                                  "skin) for periodic pair forces",
                               "smallest side " + number(initial.box_size.minCoeff()));
     }
   }

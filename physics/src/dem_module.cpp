@@ -6,6 +6,7 @@
 
 #include "thicket/framework/simulation_error.hpp"
 #include "thicket/physics/final_state.hpp"
+#include "thicket/physics/fluid_stress.hpp"
 
 namespace thicket::physics {
 
@@ -27,6 +28,15 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
       integrator_(options.timestep),
       options_(std::move(options)) {
   for (std::size_t k = 0; k < particles_.size(); ++k) box_.wrap(particles_.position[k], particles_.velocity[k]);
+  // The one place that decides whether a fluid is modelled: any hydrodynamic term says so.
+  for (const auto& term : terms_) {
+    const std::optional<double> viscosity = term->suspending_fluid_viscosity();
+    if (!viscosity) continue;
+    if (fluid_viscosity_ && *fluid_viscosity_ != *viscosity) {
+      throw std::invalid_argument("DemModule: the hydrodynamic terms disagree on the fluid viscosity");
+    }
+    fluid_viscosity_ = viscosity;
+  }
   std::optional<double> reach;
   for (const auto& term : terms_) {
     if (const auto term_reach = term->pair_reach()) reach = std::max(reach.value_or(0.0), *term_reach);
@@ -36,7 +46,8 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
     neighbours_.emplace(*reach, options_.neighbour_skin * smallest_diameter);
     neighbours_->build(particles_.position, particles_.radius, box_);
   }
-  evaluate_forces();
+  // Forces for the first half kick: no step has been taken, so no history is advanced.
+  evaluate_forces(/*advance_history=*/false);
   check_state();
 }
 
@@ -45,9 +56,10 @@ ForceContext DemModule::force_context() const {
                       integrator_.timestep()};
 }
 
-void DemModule::evaluate_forces() {
+void DemModule::evaluate_forces(bool advance_history) {
   particles_.clear_forces();
-  const ForceContext context = force_context();
+  ForceContext context = force_context();
+  context.advance_history = advance_history;
   for (const auto& term : terms_) term->add_forces(context, particles_);
 }
 
@@ -99,24 +111,36 @@ const SnapshotView& DemModule::snapshot(Needs needs) {
   if (needs.has(Need::contacts)) {
     contact_records_.clear();
     for (const auto& term : terms_) term->describe_contacts(contact_records_);
+    for (const auto& term : terms_) term->annotate_contacts(contact_records_);
     view_.contacts = contact_records_;
   }
   if (needs.has(Need::stress)) {
     stress_ = StressParts{};
     for (const auto& term : terms_) term->add_stress(context, particles_, stress_);
+    if (fluid_viscosity_) add_fluid_stress(particles_, box_, *fluid_viscosity_, stress_);
     stress_.kinetic = kinetic_stress(particles_, box_);
     view_.stress = &stress_;
   }
   return view_;
 }
 
-void DemModule::write_state(Sink& group) const { write_final_state(group, particles_, box_, clock_); }
+void DemModule::write_state(Sink& group) const {
+  std::vector<TangentialSpring> springs;
+  for (const auto& term : terms_) {
+    const std::span<const TangentialSpring> held = term->tangential_springs();
+    springs.insert(springs.end(), held.begin(), held.end());
+  }
+  write_final_state(group, particles_, box_, clock_, springs);
+}
 
 std::vector<std::pair<std::string, std::string>> DemModule::facts() const {
   std::vector<std::pair<std::string, std::string>> facts = options_.facts;
   std::ostringstream terms;
   for (std::size_t t = 0; t < terms_.size(); ++t) terms << (t ? ", " : "") << terms_[t]->name();
   facts.emplace_back("force_terms", terms_.empty() ? "none" : terms.str());
+  facts.emplace_back("fluid_stress", fluid_viscosity_ ? "isolated-particle stresslet 5 phi eta_f E_inf and solvent "
+                                                        "2 eta_f E_inf (a hydrodynamic term is present)"
+                                                      : "none (no drag or lubrication: a dry scene)");
   std::ostringstream box;
   box << box_.size().x() << " x " << box_.size().y() << " x " << box_.size().z()
       << " (Lees-Edwards offset " << box_.offset() << ")";

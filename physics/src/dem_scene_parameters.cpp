@@ -132,18 +132,69 @@ std::vector<ParameterSpec> dem_scene_parameters() {
 }
 
 std::vector<ComponentInfo> dem_force_terms() {
-  auto contact = std::make_shared<ParameterSchema>("contact", "Hookean normal contact, frictionless");
+  auto contact = std::make_shared<ParameterSchema>(
+      "contact", "Hookean normal contact with Coulomb friction through a tangential spring with history");
   contact->add(above(declare("stiffness", ParameterType::real, "normal spring k_n (force per overlap)", "1e4"), 0.0,
                      exclusive));
   contact->add(above(declare("damping", ParameterType::real, "normal dashpot gamma_n (force per normal speed)", "0"),
                      0.0, inclusive));
+  // Above 2/7 the tangential oscillation outpaces the normal one by sqrt(7 ratio / 2), which
+  // the time-step rule does not see; at 1 it is 1.9 times faster, still well inside t_c/50.
+  contact->add(below(above(declare("tangential_ratio", ParameterType::real,
+                                   "k_t / k_n of the tangential spring (2/7: the tangential and normal "
+                                   "oscillations of two spheres have the same period)",
+                                   "0.2857142857142857"),
+                           0.0, exclusive),
+                     1.0, inclusive));
+  contact->add(above(declare("friction", ParameterType::real,
+                             "Coulomb friction coefficient mu, |F_t| <= mu |F_n|; 0: frictionless, no contact "
+                             "history kept",
+                             "0"),
+                     0.0, inclusive));
+  contact->add(above(declare("critical_load", ParameterType::real,
+                             "critical load model: friction acts only while |F_n| > F_CLM (force units); "
+                             "0: always",
+                             "0"),
+                     0.0, inclusive));
+  ParameterSpec contact_cap = declare("cap", ParameterType::choice,
+                                      "Coulomb bound with the critical load: full = mu |F_n| (the paper), "
+                                      "reduced = mu (|F_n| - F_CLM)",
+                                      "full");
+  contact_cap.choices = {"full", "reduced"};
+  contact->add(std::move(contact_cap));
   auto drag = std::make_shared<ParameterSchema>("drag", "Stokes drag relative to the imposed flow");
+  auto lubrication = std::make_shared<ParameterSchema>(
+      "lubrication", "pairwise lubrication, the leading singular Jeffrey-Onishi terms, for gaps h < gap_max abar");
+  ParameterSpec lubrication_model =
+      declare("model", ParameterType::choice,
+              "normal: the 1/h squeeze only; full: adds the ln(abar/h) squeeze, shear, pump and rotation terms "
+              "and their torques",
+              "normal");
+  lubrication_model.choices = {"normal", "full"};
+  lubrication->add(std::move(lubrication_model));
+  lubrication->add(below(above(declare("gap_min", ParameterType::real,
+                                       "regularisation h_min / abar: a smaller gap (or an overlap) uses h_min "
+                                       "(abar = the pair's mean radius); must be below gap_max",
+                                       "1e-3"),
+                               0.0, exclusive),
+                         1.0, exclusive));
+  lubrication->add(below(above(declare("gap_max", ParameterType::real,
+                                       "cut-off h_max / abar: no force at or beyond h_max (at most 1, where "
+                                       "ln(abar/h) turns negative)",
+                                       "0.05"),
+                               0.0, exclusive),
+                         1.0, inclusive));
   return {
       ComponentInfo{"contact",
-                    "Hookean normal contact F = -k_n delta n, optional normal dashpot; frictionless at this version",
+                    "Hookean normal contact F = -k_n delta n, optional normal dashpot, and friction: tangential "
+                    "spring F_t = -k_t s with history, Coulomb cap mu |F_n|, critical load model",
                     contact},
       ComponentInfo{"drag", "Stokes drag -3 pi eta_f d (v - u_inf) and torque -pi eta_f d^3 (omega - omega_inf)",
                     drag},
+      ComponentInfo{"lubrication",
+                    "squeeze -6 pi eta_f (a_i a_j/(a_i + a_j))^2/h_eff (v_ij . n) n, h_eff = max(h, h_min), "
+                    "for h < h_max; model full adds the log terms",
+                    lubrication},
   };
 }
 

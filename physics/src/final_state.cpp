@@ -14,9 +14,32 @@ std::vector<double> flatten(const std::vector<Vec3>& vectors) {
   return flat;
 }
 
+// /final/contacts, if present (a file from before friction has none: all springs relaxed).
+std::vector<TangentialSpring> read_springs(const Hdf5Input& input, const std::string& path) {
+  if (!input.exists("/final/contacts")) return {};
+  for (const char* name : {"id_i", "id_j", "stretch"}) {
+    if (!input.exists(std::string("/final/contacts/") + name)) {
+      throw std::runtime_error(path + " has /final/contacts but no /final/contacts/" + name);
+    }
+  }
+  const std::vector<std::int64_t> id_i = input.read_integers("/final/contacts/id_i");
+  const std::vector<std::int64_t> id_j = input.read_integers("/final/contacts/id_j");
+  const std::vector<Vec3> stretch = input.read_vectors("/final/contacts/stretch");
+  if (id_j.size() != id_i.size() || stretch.size() != id_i.size()) {
+    throw std::runtime_error(path + ": the /final/contacts datasets disagree on the number of springs");
+  }
+  std::vector<TangentialSpring> springs(id_i.size());
+  for (std::size_t s = 0; s < springs.size(); ++s) {
+    if (id_i[s] < 0 || id_j[s] < 0) throw std::runtime_error(path + ": /final/contacts holds a negative id");
+    springs[s] = {static_cast<std::uint64_t>(id_i[s]), static_cast<std::uint64_t>(id_j[s]), stretch[s]};
+  }
+  return springs;
+}
+
 }  // namespace
 
-void write_final_state(Sink& group, const ParticleSystem& particles, const LeesEdwardsBox& box, const Clock& clock) {
+void write_final_state(Sink& group, const ParticleSystem& particles, const LeesEdwardsBox& box, const Clock& clock,
+                       std::span<const TangentialSpring> springs) {
   const std::size_t n = particles.size();
   std::vector<std::int64_t> ids(particles.id.begin(), particles.id.end());
   std::vector<double> diameters(n);
@@ -33,6 +56,22 @@ void write_final_state(Sink& group, const ParticleSystem& particles, const LeesE
   group.set_attribute("strain", clock.strain);
   group.set_attribute("time", clock.time);
   group.set_attribute("step", clock.step);
+
+  // Written also when empty (a frictionless run), so the layout does not depend on the scene.
+  const std::size_t k = springs.size();
+  std::vector<std::int64_t> id_i(k);
+  std::vector<std::int64_t> id_j(k);
+  std::vector<double> stretch;
+  stretch.reserve(3 * k);
+  for (std::size_t s = 0; s < k; ++s) {
+    id_i[s] = static_cast<std::int64_t>(springs[s].id_i);
+    id_j[s] = static_cast<std::int64_t>(springs[s].id_j);
+    stretch.insert(stretch.end(), {springs[s].stretch.x(), springs[s].stretch.y(), springs[s].stretch.z()});
+  }
+  Sink& contacts = group.group("contacts");
+  contacts.write("id_i", id_i, {k});
+  contacts.write("id_j", id_j, {k});
+  contacts.write("stretch", stretch, {k, 3});
 }
 
 FinalState read_final_state(const std::string& path) {
@@ -71,6 +110,7 @@ FinalState read_final_state(const std::string& path) {
     if (ids[k] < 0) throw std::runtime_error(path + ": /final/id holds a negative id");
     state.particles[k] = {static_cast<std::uint64_t>(ids[k]), diameters[k], positions[k], velocities[k], angular[k]};
   }
+  state.springs = read_springs(input, path);
   return state;
 }
 

@@ -22,11 +22,11 @@ void StokesDrag::add_forces(const ForceContext& context, ParticleSystem& particl
 
 void StokesDrag::add_stress(const ForceContext& context, const ParticleSystem& particles,
                             StressParts& stress) const {
-  const Mat3 e_inf = context.box.flow().strain_rate();
-  double cubed_radii = 0.0;
-  for (const double a : particles.radius) cubed_radii += a * a * a;
-  stress.stresslet += (20.0 / 3.0) * std::numbers::pi * viscosity_ * cubed_radii / context.box.volume() * e_inf;
-  stress.solvent += 2.0 * viscosity_ * e_inf;
+  // The drag's stress is the isolated-particle stresslet, which the module adds once for any
+  // hydrodynamic scene (fluid_stress.hpp).
+  (void)context;
+  (void)particles;
+  (void)stress;
 }
 
 }  // namespace thicket::physics

@@ -3,9 +3,21 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
+#include "thicket/physics/lubrication_resistance.hpp"
+
 namespace thicket::physics {
+
+double viscous_time(const SphereSpecies& first, const SphereSpecies& second,
+                    const LubricationTimescaleInputs& lubrication) {
+  const double reduced_mass = first.mass * second.mass / (first.mass + second.mass);
+  const double gap_min = lubrication.gap_min * 0.5 * (first.radius + second.radius);
+  const LubricationModel model = lubrication.log_squeeze ? LubricationModel::full : LubricationModel::normal;
+  return reduced_mass /
+         lubrication_resistance(model, lubrication.viscosity, first.radius, second.radius, gap_min).normal();
+}
 
 std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
   std::vector<Timescale> scales;
@@ -21,6 +33,27 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
     scales.push_back({"drag_time", "drag time m/(3 pi eta_f d)",
                       inputs.smallest_mass / (3.0 * std::numbers::pi * *inputs.drag_viscosity * inputs.smallest_diameter),
                       0.1, 2.0});
+  }
+  if (inputs.lubrication) {
+    if (inputs.species.empty()) throw std::invalid_argument("model_timescales: lubrication needs the species");
+    std::optional<double> shortest;
+    std::string pair_name;
+    for (std::size_t k = 0; k < inputs.species.size(); ++k) {
+      for (std::size_t l = k; l < inputs.species.size(); ++l) {
+        const double tau = viscous_time(inputs.species[k], inputs.species[l], *inputs.lubrication);
+        if (!shortest || tau < *shortest) {
+          shortest = tau;
+          std::ostringstream pair;
+          pair << "d = " << 2.0 * inputs.species[k].radius << " with d = " << 2.0 * inputs.species[l].radius;
+          pair_name = pair.str();
+        }
+      }
+    }
+    scales.push_back({"lubrication_time",
+                      std::string("viscous time tau_v = m_eff/(") +
+                          (inputs.lubrication->log_squeeze ? "squeeze + log squeeze" : "squeeze") +
+                          " resistance at h_min) of the pair " + pair_name,
+                      *shortest, 0.1, 1.0});
   }
   if (scales.empty()) {
     const double flow_time = inputs.shear_rate > 0.0 ? 1.0 / inputs.shear_rate : 1.0;

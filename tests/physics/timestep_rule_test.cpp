@@ -1,7 +1,11 @@
 #include "thicket/physics/timestep_rule.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -53,6 +57,68 @@ TEST(TimestepRule, WithoutForcesTheFlowTimeSetsTheStepAndNothingLimitsIt) {
   const TimestepChoice choice = choose_timestep(model_timescales(inputs), std::nullopt, 1.0);
   EXPECT_NEAR(choice.timestep, 1e-3 / 4.0, 1e-18);
   EXPECT_FALSE(choice.stable_limit.has_value());
+}
+
+TEST(TimestepRule, ViscousTimeIsTheReducedMassOverTheSqueezeResistanceAtTheMinimumGap) {
+  // Equal spheres of radius a: m_eff = m/2, resistance (3/2) pi eta a^2/(gap_min a); `full`
+  // adds X = 6 pi eta a (9/40) ln(1/gap_min) (beta = 1).
+  const double a = 0.5;
+  const double mass = 0.3;
+  const LubricationTimescaleInputs normal{2.0, 1e-3, false};
+  const double squeeze = 1.5 * std::numbers::pi * 2.0 * a * a / (1e-3 * a);
+  EXPECT_NEAR(viscous_time({a, mass}, {a, mass}, normal), 0.5 * mass / squeeze, 1e-15);
+  const LubricationTimescaleInputs full{2.0, 1e-3, true};
+  const double log_squeeze = 6.0 * std::numbers::pi * 2.0 * a * 9.0 / 40.0 * std::log(1e3);
+  EXPECT_NEAR(viscous_time({a, mass}, {a, mass}, full), 0.5 * mass / (squeeze + log_squeeze), 1e-15);
+  // Unequal: m_i m_j/(m_i + m_j) over 6 pi eta (a_i a_j/(a_i + a_j))^2 / (gap_min (a_i + a_j)/2).
+  const double reduced = 0.3 * 0.8 / 1.1;
+  const double resistance = 6.0 * std::numbers::pi * 2.0 * std::pow(0.5 * 0.7 / 1.2, 2) / (1e-3 * 0.6);
+  EXPECT_NEAR(viscous_time({0.5, 0.3}, {0.7, 0.8}, normal), reduced / resistance, 1e-15);
+}
+
+TEST(TimestepRule, AutoTakesTenthOfTheViscousTimeWhenItIsTheSmallestAndAFixedStepAboveItIsUnstable) {
+  // d = 1 and d = 1.4 at rho = 1, k_n = 1e4, drag and lubrication at gap_min = 1e-3:
+  // tau_v(small, small) = (m_s/2)/(1.5 pi a^2/(1e-3 a)) = 1.2e-4 -> auto 1.2e-5, below
+  // t_c/50 = 3.2e-4 and 0.1 tau_drag = 5.6e-3. With equal densities the smallest pair is the
+  // shortest (tau_v ~ beta (1 + beta)^3/(1 + beta^3) a_s^2 grows with beta), but all three
+  // pairs are evaluated: the scale is the minimum of them.
+  const double rho = 1.0;
+  const auto mass_of = [&](double a) { return rho * 4.0 / 3.0 * std::numbers::pi * a * a * a; };
+  TimescaleInputs inputs;
+  inputs.smallest_mass = mass_of(0.5);
+  inputs.smallest_diameter = 1.0;
+  inputs.contact_stiffness = 1e4;
+  inputs.drag_viscosity = 1.0;
+  inputs.lubrication = LubricationTimescaleInputs{1.0, 1e-3, false};
+  inputs.species = {{0.5, mass_of(0.5)}, {0.7, mass_of(0.7)}};
+  inputs.shear_rate = 1.0;
+  const std::vector<Timescale> scales = model_timescales(inputs);
+  const auto lubrication = std::find_if(scales.begin(), scales.end(),
+                                        [](const Timescale& scale) { return scale.key == "lubrication_time"; });
+  ASSERT_NE(lubrication, scales.end());
+  const double small_small = 0.5 * mass_of(0.5) / (1.5 * std::numbers::pi * 0.25 / (1e-3 * 0.5));
+  const double candidates[] = {viscous_time(inputs.species[0], inputs.species[0], *inputs.lubrication),
+                               viscous_time(inputs.species[0], inputs.species[1], *inputs.lubrication),
+                               viscous_time(inputs.species[1], inputs.species[1], *inputs.lubrication)};
+  EXPECT_NEAR(lubrication->value, small_small, 1e-15);
+  EXPECT_EQ(lubrication->value, *std::min_element(std::begin(candidates), std::end(candidates)));
+  EXPECT_NE(lubrication->name.find("d = 1 with d = 1"), std::string::npos) << lubrication->name;
+
+  const TimestepChoice automatic = choose_timestep(scales, std::nullopt, 0.8);
+  EXPECT_NEAR(automatic.timestep, 0.8 * 0.1 * small_small, 1e-18);
+  EXPECT_EQ(automatic.limiting_scale, lubrication->name);
+  // The fixed-step limit is tau_v itself (LAMMPS lubricate/poly oscillated at 1.8 tau_v).
+  ASSERT_TRUE(automatic.stable_limit.has_value());
+  EXPECT_NEAR(*automatic.stable_limit, small_small, 1e-15);
+  EXPECT_EQ(automatic.stable_limit_scale, lubrication->name);
+}
+
+TEST(TimestepRule, LubricationWithoutTheSpeciesIsAProgrammingError) {
+  TimescaleInputs inputs;
+  inputs.smallest_mass = 1.0;
+  inputs.smallest_diameter = 1.0;
+  inputs.lubrication = LubricationTimescaleInputs{1.0, 1e-3, false};
+  EXPECT_THROW((void)model_timescales(inputs), std::invalid_argument);
 }
 
 }  // namespace

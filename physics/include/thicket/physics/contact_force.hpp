@@ -1,16 +1,30 @@
 #pragma once
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <vector>
 
+#include "thicket/physics/contact_history.hpp"
 #include "thicket/physics/force_term.hpp"
 
 namespace thicket::physics {
 
+// Which Coulomb bound a frictional contact obeys under the critical load model.
+enum class FrictionCap : std::uint8_t {
+  full,     // |F_t| <= mu |F_n| (the paper)
+  reduced,  // |F_t| <= mu (|F_n| - F_CLM) (LF_DEM's choice)
+};
+
 struct ContactParameters {
   double stiffness = 1e4;  // k_n, force per overlap
   double damping = 0.0;    // gamma_n of the normal dashpot, force per normal relative speed
+  // k_t / k_n. 2/7 gives the tangential oscillation of two solid spheres the frequency of the
+  // normal one (Silbert et al. 2001), so the contact time sets the time step for both.
+  double tangential_ratio = 2.0 / 7.0;
+  double friction = 0.0;       // mu; 0: frictionless, and no history is kept at all
+  double critical_load = 0.0;  // F_CLM: friction acts only while |F_n| > F_CLM
+  FrictionCap cap = FrictionCap::full;
 };
 
 // One touching pair (gap h < 0) as of the last force evaluation.
@@ -20,17 +34,23 @@ struct Contact {
   MinimumImage separation;           // r_ij = x_j - x_i and its image
   double overlap = 0.0;              // delta = -h > 0
   double normal_force = 0.0;         // -(F^C_i . n): positive when repulsive
-  Vec3 tangential_force = Vec3::Zero();  // F^C_t on i (zero: frictionless at this milestone)
-  // The tangential spring stretch s of Silbert et al. (2001). Kept per contact so that the
-  // next milestone's friction can carry it from step to step (matched by particle ids).
-  Vec3 tangential_stretch = Vec3::Zero();
+  Vec3 tangential_force = Vec3::Zero();    // F^C_t on i (zero when frictionless)
+  Vec3 tangential_stretch = Vec3::Zero();  // s, seen from i: F^C_t = -k_t s below the cap
   ContactState state = ContactState::frictionless;
 };
 
-// Hookean normal contact with an optional normal dashpot (docs/physics.md, "Contacts"):
-//   F^C_i = -(k_n delta + gamma_n (v_ij . n)) n,  F^C_j = -F^C_i,
-// n = r_ij/|r_ij|, v_ij = v_i - v_j with the Lees-Edwards velocity of j's image.
-// Frictionless at this milestone: no tangential force, no torque.
+// Hookean contact with an optional normal dashpot and Coulomb friction through a tangential
+// spring with history (docs/physics.md, "Contacts"), with n = r_ij/|r_ij| (from i to j),
+// v_ij = v_i - v_j (j's Lees-Edwards image velocity), forces on i:
+//   F_n = -(k_n delta + gamma_n (v_ij . n)) n
+//   v_t = (I - nn) [v_ij + (a_i omega_i + a_j omega_j) x n]     slip of i's surface over j's
+//   s <- |s| P s/|P s| (P = I - nn);  s += v_t dt;  F_t = -k_t s   (Silbert et al. 2001,
+//        as LAMMPS gran/hooke/history)
+//   |F_t| > mu |F_n|  =>  F_t = mu |F_n| F_t/|F_t|, s = -F_t/k_t     (sliding)
+//   T_i = a_i n x F_t,  T_j = a_j n x F_t;   F_j = -(F_n + F_t)
+// The critical load model switches friction off (F_t = 0, s = 0) while |F_n| <= F_CLM.
+// Velocities are those add_forces sees: the half-step velocities of velocity Verlet, with
+// the positions (hence n) at the end of the step.
 class ContactForce final : public ForceTerm {
  public:
   explicit ContactForce(const ContactParameters& parameters);
@@ -38,19 +58,32 @@ class ContactForce final : public ForceTerm {
   [[nodiscard]] std::string_view name() const override { return "contact"; }
   [[nodiscard]] std::optional<double> pair_reach() const override { return 0.0; }
   void add_forces(const ForceContext& context, ParticleSystem& particles) override;
-  // sigma^C = (1/V) sum_contacts sym(r_ij (x) F^C_i): see docs/physics.md of the project for
-  // why this is physics.md's -(1/V) sum r_ij (x) F_ij with F_ij the force i exerts on j.
+  // sigma^C = (1/V) sum_contacts sym(r_ij (x) F^C_i), F^C_i normal plus tangential: see
+  // docs/physics.md of the project for why this is physics.md's -(1/V) sum r_ij (x) F_ij with
+  // F_ij the force i exerts on j.
   void add_stress(const ForceContext& context, const ParticleSystem& particles,
                   StressParts& stress) const override;
   void describe_contacts(std::vector<ContactRecord>& contacts) const override;
   void check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const override;
+  [[nodiscard]] std::span<const TangentialSpring> tangential_springs() const override { return history_.springs(); }
+
+  // Continues the springs of an earlier run (read from its /final/contacts); a pair not in
+  // contact at the next evaluation drops its spring. Ignored when frictionless.
+  void restore_springs(std::span<const TangentialSpring> springs);
 
   [[nodiscard]] const ContactParameters& parameters() const { return parameters_; }
   [[nodiscard]] const std::vector<Contact>& contacts() const { return contacts_; }
+  [[nodiscard]] bool frictional() const { return parameters_.friction > 0.0; }
 
  private:
+  // Steps (1)-(4) of the tangential spring for one contact, adding its torques.
+  void apply_friction(const ForceContext& context, ParticleSystem& particles, const Vec3& n, const Vec3& v_ij,
+                      Contact& contact);
+
   ContactParameters parameters_;
+  double tangential_stiffness_;  // k_t
   std::vector<Contact> contacts_;
+  ContactHistory history_;
   // The contact with the largest overlap relative to its smaller diameter, for the guard.
   std::optional<std::size_t> deepest_;
 };

@@ -29,7 +29,8 @@ struct DemOptions {
 
 // The discrete-element model the scheduler drives: particles in a Lees-Edwards box, the
 // force terms the scene names, a velocity-Verlet step, and a blow-up check after every step.
-// A scene without pair terms builds no neighbour list.
+// A scene without pair terms builds no neighbour list. A scene with a hydrodynamic term (drag,
+// lubrication) models a fluid, and its stress then includes the fluid's parts (fluid_stress.hpp).
 class DemModule final : public PhysicsModule {
  public:
   // Evaluates the initial forces (so the first half kick has them) and checks the initial
@@ -49,10 +50,12 @@ class DemModule final : public PhysicsModule {
   [[nodiscard]] const ParticleSystem& particles() const { return particles_; }
   [[nodiscard]] const LeesEdwardsBox& box() const { return box_; }
   [[nodiscard]] const NeighbourList* neighbour_list() const { return neighbours_ ? &*neighbours_ : nullptr; }
+  // eta_f of the suspending fluid if a term models one, nullopt for a dry scene.
+  [[nodiscard]] std::optional<double> suspending_fluid_viscosity() const { return fluid_viscosity_; }
 
  private:
   void step();
-  void evaluate_forces();
+  void evaluate_forces(bool advance_history = true);
   void check_state() const;
   [[nodiscard]] ForceContext force_context() const;
 
@@ -60,6 +63,7 @@ class DemModule final : public PhysicsModule {
   LeesEdwardsBox box_;
   std::vector<std::unique_ptr<ForceTerm>> terms_;
   std::optional<NeighbourList> neighbours_;
+  std::optional<double> fluid_viscosity_;
   VelocityVerlet integrator_;
   DemOptions options_;
   Clock clock_;

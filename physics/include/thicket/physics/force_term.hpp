@@ -9,6 +9,7 @@
 #include "thicket/physics/lees_edwards_box.hpp"
 #include "thicket/physics/neighbour_list.hpp"
 #include "thicket/physics/particle_system.hpp"
+#include "thicket/physics/tangential_spring.hpp"
 
 namespace thicket::physics {
 
@@ -18,9 +19,14 @@ struct ForceContext {
   const LeesEdwardsBox& box;
   std::span<const NeighbourPair> pairs;
   double timestep = 0.0;
+  // False only for the module's initial evaluation, which gives the first half kick its forces
+  // before any step is taken: per-pair history (the tangential springs) is used but not
+  // advanced by a step (as LAMMPS does at setup), so a restarted run continues its springs
+  // exactly instead of adding one step of slip.
+  bool advance_history = true;
 };
 
-// One interaction of the model (contact, drag, next: lubrication), built only when the scene
+// One interaction of the model (contact, drag, lubrication), built only when the scene
 // names it. The module sums the terms in the order the scene lists them.
 class ForceTerm {
  public:
@@ -39,8 +45,19 @@ class ForceTerm {
   // Adds the term's part of the stress for the state of the last add_forces; changes nothing.
   virtual void add_stress(const ForceContext& context, const ParticleSystem& particles,
                           StressParts& stress) const = 0;
-  // Appends (or annotates) the contact records of the last add_forces; changes nothing.
+  // Appends the contact records of the last add_forces (the term that owns contacts); changes nothing.
   virtual void describe_contacts(std::vector<ContactRecord>& contacts) const { (void)contacts; }
+  // Adds this term's share to the records the terms appended (e.g. the lubrication part of the
+  // normal force). Called after every term's describe_contacts, so the order of the terms does
+  // not matter; changes nothing.
+  virtual void annotate_contacts(std::vector<ContactRecord>& contacts) const { (void)contacts; }
+  // The viscosity of the suspending fluid for a hydrodynamic term (drag, lubrication), nullopt
+  // for a dry one. A scene with any hydrodynamic term gets the fluid's stress (the
+  // isolated-particle stresslet and the solvent) once, from the module (fluid_stress.hpp).
+  [[nodiscard]] virtual std::optional<double> suspending_fluid_viscosity() const { return std::nullopt; }
+  // The per-pair memory a restarted run needs (the contact term's tangential springs), as of
+  // the last add_forces; empty for a term without memory.
+  [[nodiscard]] virtual std::span<const TangentialSpring> tangential_springs() const { return {}; }
   // Throws SimulationError if the last add_forces left something beyond its bound.
   virtual void check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const {
     (void)guard;

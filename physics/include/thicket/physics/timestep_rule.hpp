@@ -15,6 +15,19 @@ struct Timescale {
   double stable_fraction = 0.0;
 };
 
+// One sphere size present in the scene, for the pair time scales.
+struct SphereSpecies {
+  double radius = 0.0;
+  double mass = 0.0;
+};
+
+// The lubrication term's inputs to the viscous time tau_v.
+struct LubricationTimescaleInputs {
+  double viscosity = 0.0;  // eta_f
+  double gap_min = 0.0;    // h_min / abar
+  bool log_squeeze = false;  // model `full`: the normal resistance at h_min includes X
+};
+
 // What sets the time scales: the smallest sphere, the stiffest and most damped interactions.
 struct TimescaleInputs {
   double smallest_mass = 0.0;      // m_s = rho (4/3) pi a_s^3
@@ -22,13 +35,23 @@ struct TimescaleInputs {
   std::optional<double> contact_stiffness;  // k_n, when the contact term is on
   double contact_damping = 0.0;             // gamma_n
   std::optional<double> drag_viscosity;     // eta_f, when drag is on
+  std::optional<LubricationTimescaleInputs> lubrication;  // when lubrication is on
+  std::vector<SphereSpecies> species;       // every size present (needed with lubrication)
   double shear_rate = 0.0;
 };
+
+// tau_v = m_eff / (normal lubrication resistance at h_min) for the pair of species (a_i, a_j):
+// m_eff = m_i m_j/(m_i + m_j), resistance 6 pi eta (a_i a_j/(a_i + a_j))^2 / h_min (+ X for `full`).
+[[nodiscard]] double viscous_time(const SphereSpecies& first, const SphereSpecies& second,
+                                  const LubricationTimescaleInputs& lubrication);
 
 // docs/physics.md, "Time step" (m_eff = m_s/2, two small spheres):
 //   contact time t_c = pi sqrt(m_eff/k_n):            auto t_c/50,    limit t_c/10
 //   dashpot time m_eff/gamma_n (if gamma_n > 0):       auto 0.1 of it, limit 2x (critical damping)
 //   drag time tau_drag = m_s/(3 pi eta_f d_s):         auto 0.1 of it, limit 2x
+//   viscous time tau_v (with lubrication), the smallest viscous_time over the species pairs:
+//                                                       auto 0.1 of it, limit 1x (LAMMPS
+//     lubricate/poly on the reference scene oscillated at dt = 1.8 tau_v, was stable at 0.9 tau_v)
 // With none of these (no forces) the flow time 1/gdot (or 1) with auto 1e-3 and no limit.
 [[nodiscard]] std::vector<Timescale> model_timescales(const TimescaleInputs& inputs);
 

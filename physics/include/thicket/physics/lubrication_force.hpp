@@ -1,0 +1,62 @@
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "thicket/physics/force_term.hpp"
+#include "thicket/physics/lubrication_resistance.hpp"
+
+namespace thicket::physics {
+
+struct LubricationParameters {
+  LubricationModel model = LubricationModel::normal;
+  double viscosity = 1.0;  // eta_f
+  // Gaps in units of the pair's mean radius abar = (a_i + a_j)/2: h_min = gap_min abar
+  // regularises the singularity, h_max = gap_max abar is where the force is cut to zero.
+  double gap_min = 1e-3;
+  double gap_max = 0.05;
+};
+
+// One pair within reach at the last evaluation.
+struct LubricatedPair {
+  std::uint32_t i = 0;  // i < j
+  std::uint32_t j = 0;
+  Vec3 branch = Vec3::Zero();      // r_ij = x_j - x_i through the Lees-Edwards minimum image
+  Vec3 force_on_i = Vec3::Zero();  // F^L_i; the force on j is exactly -F^L_i
+  bool touching = false;           // |r| < a_i + a_j, decided exactly as ContactForce decides it
+};
+
+// Pairwise lubrication, the leading singular Jeffrey-Onishi terms (docs/physics.md,
+// "Lubrication"), acting for h < h_max = gap_max abar, overlaps included, with
+// h_eff = max(h, gap_min abar). With n = r_ij/|r_ij| and v_ij = v_i - v_j (j's image velocity):
+//   normal: F^L_i = -S (v_ij . n) n,  S = 6 pi eta (a_i a_j/(a_i + a_j))^2 / h_eff;
+//   full:   F^L_i = -(S + X)(v_ij . n) n - Y^A (I - nn).v_ij + Y^B_11 (omega_i x n) + Y^B_21 (omega_j x n),
+//           T^L_i = -Y^B_11 (v_ij x n) - (I - nn).(Y^C_11 omega_i + Y^C_12 omega_j),
+//           T^L_j the same with i and j swapped (n -> -n, beta -> 1/beta).
+// F^L_j = -F^L_i exactly (the pair force is computed once); the torques are not opposite.
+class LubricationForce final : public ForceTerm {
+ public:
+  // `largest_radius`: a_max of the scene, so that pair_reach() = gap_max a_max covers every pair.
+  LubricationForce(const LubricationParameters& parameters, double largest_radius);
+
+  [[nodiscard]] std::string_view name() const override { return "lubrication"; }
+  [[nodiscard]] std::optional<double> pair_reach() const override { return reach_; }
+  [[nodiscard]] std::optional<double> suspending_fluid_viscosity() const override { return parameters_.viscosity; }
+  void add_forces(const ForceContext& context, ParticleSystem& particles) override;
+  // sigma^L = (1/V) sum_pairs sym(r_ij (x) F^L_i), the convention of ContactForce::add_stress.
+  void add_stress(const ForceContext& context, const ParticleSystem& particles,
+                  StressParts& stress) const override;
+  // Sets ContactRecord::normal_lubrication = -(F^L_i . n) on the records of touching pairs.
+  void annotate_contacts(std::vector<ContactRecord>& contacts) const override;
+
+  [[nodiscard]] const LubricationParameters& parameters() const { return parameters_; }
+  [[nodiscard]] const std::vector<LubricatedPair>& pairs() const { return pairs_; }
+
+ private:
+  LubricationParameters parameters_;
+  double reach_;
+  std::vector<LubricatedPair> pairs_;
+};
+
+}  // namespace thicket::physics

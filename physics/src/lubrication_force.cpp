@@ -1,0 +1,95 @@
+#include "thicket/physics/lubrication_force.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+
+#include <Eigen/Geometry>  // cross products
+
+namespace thicket::physics {
+
+LubricationForce::LubricationForce(const LubricationParameters& parameters, double largest_radius)
+    : parameters_(parameters), reach_(parameters.gap_max * largest_radius) {
+  if (!(parameters.viscosity > 0.0)) throw std::invalid_argument("LubricationForce: viscosity must be positive");
+  if (!(parameters.gap_min > 0.0 && parameters.gap_min < parameters.gap_max)) {
+    throw std::invalid_argument("LubricationForce: need 0 < gap_min < gap_max");
+  }
+  if (!(largest_radius > 0.0)) throw std::invalid_argument("LubricationForce: largest radius must be positive");
+}
+
+void LubricationForce::add_forces(const ForceContext& context, ParticleSystem& particles) {
+  pairs_.clear();
+  const bool full = parameters_.model == LubricationModel::full;
+  for (const NeighbourPair& pair : context.pairs) {
+    const double a_i = particles.radius[pair.i];
+    const double a_j = particles.radius[pair.j];
+    const double touching = a_i + a_j;
+    const double mean_radius = 0.5 * touching;
+    const double reach = touching + parameters_.gap_max * mean_radius;
+    const MinimumImage separation = context.box.minimum_image(particles.position[pair.i], particles.position[pair.j]);
+    const double distance_sq = separation.branch.squaredNorm();
+    if (distance_sq >= reach * reach) continue;  // h >= h_max: cut to zero, no shift
+
+    const double distance = std::sqrt(distance_sq);
+    const Vec3 n = separation.branch / distance;
+    const double effective_gap = std::max(distance - touching, parameters_.gap_min * mean_radius);
+    // v_ij = v_i - v_j(image) = -(v_j(image) - v_i): the Lees-Edwards image velocity included.
+    const Vec3 v_ij = -context.box.relative_velocity(particles.velocity[pair.i], particles.velocity[pair.j],
+                                                     separation.image);
+    const double approach = v_ij.dot(n);
+    const LubricationResistance resistance =
+        lubrication_resistance(parameters_.model, parameters_.viscosity, a_i, a_j, effective_gap);
+
+    Vec3 force_on_i = -resistance.normal() * approach * n;
+    if (full) {
+      const Vec3& omega_i = particles.angular_velocity[pair.i];
+      const Vec3& omega_j = particles.angular_velocity[pair.j];
+      const Vec3 tangential_velocity = v_ij - approach * n;
+      force_on_i += -resistance.shear * tangential_velocity + resistance.pump_i * omega_i.cross(n) +
+                    resistance.pump_j * omega_j.cross(n);
+      // The torque on j is the torque on i with i <-> j: n -> -n and v_ij -> v_ji, so
+      // v_ji x (-n) = v_ij x n, and beta -> 1/beta turns Y^B_11 into Y^B_21 and Y^C_11 into
+      // Y^C_11 seen from j (Y^C_12 is symmetric).
+      const Vec3 slide = v_ij.cross(n);
+      const auto tangential = [&n](const Vec3& w) { return Vec3(w - w.dot(n) * n); };
+      particles.torque[pair.i] +=
+          -resistance.pump_i * slide - tangential(resistance.rotation_i * omega_i + resistance.rotation_ij * omega_j);
+      particles.torque[pair.j] +=
+          -resistance.pump_j * slide - tangential(resistance.rotation_j * omega_j + resistance.rotation_ij * omega_i);
+    }
+    particles.force[pair.i] += force_on_i;
+    particles.force[pair.j] -= force_on_i;
+
+    // "Touching" by the test ContactForce uses, so the records of the same pairs are annotated.
+    pairs_.push_back({pair.i, pair.j, separation.branch, force_on_i, distance_sq < touching * touching});
+  }
+}
+
+void LubricationForce::add_stress(const ForceContext& context, const ParticleSystem& particles,
+                                  StressParts& stress) const {
+  (void)particles;
+  Mat3 sum = Mat3::Zero();
+  for (const LubricatedPair& pair : pairs_) sum += pair.branch * pair.force_on_i.transpose();
+  stress.lubrication += 0.5 * (sum + sum.transpose()) / context.box.volume();
+}
+
+void LubricationForce::annotate_contacts(std::vector<ContactRecord>& contacts) const {
+  // The touching pairs sorted by (i, j), so the records may come in any order.
+  std::vector<const LubricatedPair*> touching;
+  for (const LubricatedPair& pair : pairs_) {
+    if (pair.touching) touching.push_back(&pair);
+  }
+  const auto key_of = [](const LubricatedPair* pair) { return std::make_tuple(pair->i, pair->j); };
+  std::sort(touching.begin(), touching.end(),
+            [&](const LubricatedPair* p, const LubricatedPair* q) { return key_of(p) < key_of(q); });
+  for (ContactRecord& record : contacts) {
+    const auto key = std::make_tuple(record.i, record.j);
+    const auto found = std::lower_bound(touching.begin(), touching.end(), key,
+                                        [&](const LubricatedPair* pair, const auto& k) { return key_of(pair) < k; });
+    if (found == touching.end() || key_of(*found) != key) continue;
+    record.normal_lubrication = -(*found)->force_on_i.dot((*found)->branch.normalized());
+  }
+}
+
+}  // namespace thicket::physics
