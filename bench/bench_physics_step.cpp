@@ -42,10 +42,18 @@ void run_steps(benchmark::State& state, const std::string& forces) {
 void BM_ContactAndDrag(benchmark::State& state) { run_steps(state, "{contact: {stiffness: 1.0e4}, drag: {}}"); }
 void BM_ContactOnly(benchmark::State& state) { run_steps(state, "{contact: {stiffness: 1.0e4}}"); }
 void BM_DragOnly(benchmark::State& state) { run_steps(state, "{drag: {}}"); }
+void BM_ContactDragLubricationNormal(benchmark::State& state) {
+  run_steps(state, "{contact: {stiffness: 1.0e4}, drag: {}, lubrication: {model: normal}}");
+}
+void BM_ContactDragLubricationFull(benchmark::State& state) {
+  run_steps(state, "{contact: {stiffness: 1.0e4}, drag: {}, lubrication: {model: full}}");
+}
 
 BENCHMARK(BM_ContactAndDrag)->Arg(500)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ContactOnly)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DragOnly)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ContactDragLubricationNormal)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ContactDragLubricationFull)->Arg(2000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
