@@ -66,14 +66,17 @@ def dilute_viscosity(thicket, workdir):
 # Dense frictional suspension at two shear rates 4x apart, same particles (density, stiffness):
 # St = rho gdot d^2 / eta_f is 0.04 and 0.01. Lubrication regularised at gap_min = 0.01 (the
 # explicit step at gap_min = 1e-3 would cost 10x more; see docs/validation.md), fixed step at
-# 0.5 tau_v. Rate independence of eta_s within 10% is the target.
+# 0.5 tau_v. Rate independence of eta_s within 10% is the target. It needs hard spheres,
+# k_n >> sigma d_s at both rates: with k_n = 1e4 (k_n / sigma d_s = 200 at gdot = 1) eta_s was
+# 42% lower at the higher rate, the overlap shear thinning the paper warns of; k_n = 1e5 keeps
+# k_n / (sigma d_s) above 1000, and t_c/50 = 2e-5 stays near the lubrication step.
 DENSE = """\
 seed: 5
 particles: {{count: 500, diameters: [1.0, 1.4], density: 0.04}}
 volume_fraction: 0.55
 flow: {{shear_rate: {rate}}}
 forces:
-  contact: {{stiffness: 1.0e4, friction: 1.0}}
+  contact: {{stiffness: 1.0e5, friction: 1.0}}
   lubrication: {{model: normal, gap_min: 1.0e-2, gap_max: 0.05}}
   drag: {{}}
 integrator: {{timestep: {dt}}}
