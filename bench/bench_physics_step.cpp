@@ -12,12 +12,12 @@
 
 namespace {
 
-std::unique_ptr<thicket::PhysicsModule> make_module(int particles, const std::string& forces) {
+std::unique_ptr<thicket::PhysicsModule> make_module(int particles, const std::string& forces, double phi) {
   const auto path = std::filesystem::temp_directory_path() / ("thicket_bench_" + std::to_string(particles) + ".yaml");
   {
     std::ofstream scene(path);
     scene << "seed: 1\nparticles: {count: " << particles << ", diameters: [1.0, 1.4]}\n"
-          << "volume_fraction: 0.3\nflow: {shear_rate: 1.0, stokes_number: 0.1}\n"
+          << "volume_fraction: " << phi << "\nflow: {shear_rate: 1.0, stokes_number: 0.1}\n"
           << "forces: " << forces << "\nrun: {steps: 1}\n";
   }
   thicket::Registry registry;
@@ -28,9 +28,9 @@ std::unique_ptr<thicket::PhysicsModule> make_module(int particles, const std::st
   return module;
 }
 
-void run_steps(benchmark::State& state, const std::string& forces) {
+void run_steps(benchmark::State& state, const std::string& forces, double phi = 0.3) {
   const auto particles = static_cast<int>(state.range(0));
-  auto module = make_module(particles, forces);
+  auto module = make_module(particles, forces, phi);
   module->advance(100);  // leave the packing's first neighbour-list builds out of the timing
   constexpr int steps_per_iteration = 50;
   for (auto _ : state) module->advance(steps_per_iteration);
@@ -49,6 +49,17 @@ void BM_ContactDragLubricationFull(benchmark::State& state) {
   run_steps(state, "{contact: {stiffness: 1.0e4}, drag: {}, lubrication: {model: full}}");
 }
 
+// Dense (phi = 0.55, about 3 contacts per sphere): what friction with its history costs over
+// the frictionless fast path, on the same packing.
+void BM_DenseFrictionless(benchmark::State& state) {
+  run_steps(state, "{contact: {stiffness: 1.0e4}, drag: {}}", 0.55);
+}
+void BM_DenseFrictional(benchmark::State& state) {
+  run_steps(state, "{contact: {stiffness: 1.0e4, friction: 0.5}, drag: {}}", 0.55);
+}
+
+BENCHMARK(BM_DenseFrictionless)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DenseFrictional)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ContactAndDrag)->Arg(500)->Arg(2000)->Arg(8000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ContactOnly)->Arg(2000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DragOnly)->Arg(2000)->Unit(benchmark::kMillisecond);
