@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -97,6 +98,9 @@ void print_run_summary(std::ostream& out, const RunReport& report, const std::st
       << " particles in " << format_number(real("run.wall_seconds")) << " s ("
       << format_number(real("run.particle_steps_per_second")) << " particle-steps/s)\n";
   for (const auto& [key, value] : entries) {
+    // The console shows the scalar figures; tensor components (rheology.stress_contact.xy) are
+    // in the --summary file and the HDF5 output.
+    if (std::count(key.begin(), key.end(), '.') > 1) continue;
     if (const auto* mean = std::get_if<Summary::Mean>(&value)) {
       out << "  " << std::left << std::setw(36) << key << " " << format_number(mean->mean) << " +- "
           << format_number(mean->stderr_) << "  (" << mean->samples << " samples)\n";

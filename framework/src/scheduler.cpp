@@ -61,10 +61,12 @@ RunOutcome Scheduler::run(const RunInfo& info, RunLength length, ProgressReporte
           const SnapshotView& snapshot = physics_.snapshot(needs);
           for (ScheduledObserver* scheduled : due) {
             Sink& sink = observer_root_.group(scheduled->name);
+            // The clock axes last: after a kill mid-event they are the shortest series, so their
+            // length counts the complete observations (docs/output-format.md, "Durability").
+            scheduled->observer->observe(snapshot, sink);
             sink.append("strain", after.strain);
             sink.append("step", static_cast<double>(after.step));
             sink.append("time", after.time);
-            scheduled->observer->observe(snapshot, sink);
           }
           flush_();
           ++outcome.events;

@@ -31,3 +31,23 @@ add_test(NAME cli.plugin_out_of_tree
                  CXX=${CMAKE_CXX_COMPILER}
                  bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_out_of_tree.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli.plugin_out_of_tree PROPERTIES LABELS cli TIMEOUT 600)
+
+# Internal consistency of the observers on a short dense frictional run
+# (tests/cli/observer_consistency.py). A case whose observer is not built in exits 77: skipped.
+foreach(case IN ITEMS rheology_and_coordination_agree force_distribution_is_normalised
+                      huge_friction_mobilizes_nothing)
+  add_test(NAME cli.observers.${case}
+           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/observer_consistency.py ${case}
+                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/observers.${case})
+  set_tests_properties(cli.observers.${case} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
+endforeach()
+
+# scripts/plot.py on real outputs: the PNGs it announces exist, missing data is skipped with a message.
+foreach(case IN ITEMS plots_every_figure_of_a_full_run skips_what_the_file_does_not_have)
+  add_test(NAME cli.plot.${case}
+           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_tests.py ${case}
+                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/plot.${case})
+  set_tests_properties(cli.plot.${case} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()

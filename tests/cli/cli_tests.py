@@ -249,11 +249,15 @@ def sigkill_leaves_a_readable_file(ctx):
     with h5py.File(out, "r") as f:
         check(f.attrs["status"] == "running", f"status {f.attrs['status']}")
         group = f["observers/rheology"]
-        n = len(group["strain"])
+        # docs/output-format.md: the complete observations are the first n entries, n the
+        # shortest series of the group; a kill mid-event leaves at most one entry more.
+        lengths = {name: len(group[name]) for name in ("strain", "step", "time", "eta_s", "N1")}
+        n = min(lengths.values())
         check(n >= 1, "no event written before the kill")
-        for name in ("step", "time", "eta_s"):
-            check(len(group[name]) == n, f"{name} has {len(group[name])} entries, strain {n}")
-        check(np.all(np.isfinite(group["eta_s"][:])), "non-finite data")
+        check(max(lengths.values()) - n <= 1, f"series lengths differ by more than one event: {lengths}")
+        for name in lengths:
+            check(np.all(np.isfinite(group[name][:n])), f"non-finite data in {name}")
+        check(np.all(np.diff(group["strain"][:n]) > 0), "strain axis not increasing")
         check("scene" in f, "scene missing")
 
 

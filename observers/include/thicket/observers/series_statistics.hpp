@@ -1,6 +1,9 @@
 #pragma once
 #include <map>
+#include <span>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include "thicket/framework/accumulators.hpp"
 #include "thicket/framework/sink.hpp"
@@ -8,16 +11,30 @@
 
 namespace thicket::observers {
 
-// Named scalar series of one observer: each value is appended to the sink as a time series and
-// accumulated for the steady-state mean; at the end each mean goes to the summary as
-// `<prefix>.<name>: {mean, stderr}` and to the sink as attributes `<name>.mean`, `<name>.stderr`.
+// Named series of one observer: each value is appended to the sink as a time series and
+// accumulated for the steady-state mean (BlockedMean: mean with a blocked standard error).
+//
+// At the end (`write`):
+// - a scalar series `<name>` goes to the summary as `<prefix>.<name>: {mean, stderr}` and to
+//   the sink as attributes `<name>.mean`, `<name>.stderr`;
+// - a row series `<name>` (one fixed-width row per observation) goes to the sink as the 1-D
+//   datasets `<name>_mean` and `<name>_stderr` (one entry per column), and, if its columns were
+//   named, to the summary as `<prefix>.<name>.<column>: {mean, stderr}`.
 class SeriesStatistics {
  public:
   void record(Sink& sink, const std::string& name, double value);
+  // `column_names` is empty or has one name per entry of `row`; the first call fixes the width.
+  void record_row(Sink& sink, const std::string& name, std::span<const double> row,
+                  std::span<const std::string_view> column_names = {});
   void write(Sink& sink, Summary& summary, const std::string& prefix) const;
 
  private:
+  struct RowSeries {
+    std::vector<BlockedMean> columns;
+    std::vector<std::string> column_names;
+  };
   std::map<std::string, BlockedMean> means_;
+  std::map<std::string, RowSeries> rows_;
 };
 
 }  // namespace thicket::observers

@@ -1,0 +1,47 @@
+#pragma once
+#include <array>
+#include <cstddef>
+#include <span>
+
+#include "thicket/framework/accumulators.hpp"
+#include "thicket/framework/observer.hpp"
+#include "thicket/framework/registry.hpp"
+#include "thicket/observers/density_ensemble.hpp"
+#include "thicket/observers/series_statistics.hpp"
+
+namespace thicket::observers {
+
+// The distribution of contact forces (the paper's Fig. 4, physics.md "Observables"): per
+// snapshot the density P(theta) of theta = F_n/<F_n> over that snapshot's contacts, its mean
+// and standard deviation over snapshots, the same for |F_t|/<|F_t|>, and P(theta) split by
+// contact state. Every number is defined in docs/observers.md.
+class ForceDistributionObserver final : public Observer {
+ public:
+  static ComponentInfo info();
+  explicit ForceDistributionObserver(const Settings& params);
+
+  [[nodiscard]] Needs needs() const override { return Need::contacts; }
+  void begin_run(const RunInfo& run, Sink& sink) override;
+  void observe(const SnapshotView& snapshot, Sink& sink) override;
+  void end_run(Sink& sink, Summary& summary, const std::string& prefix) override;
+
+ private:
+  static constexpr std::size_t state_count = 3;  // ContactState: frictionless, sticking, sliding
+
+  void observe_normal(std::span<const ContactRecord> contacts, double mean_force, Sink& sink);
+  void observe_tangential(std::span<const ContactRecord> contacts, double mean_force, Sink& sink);
+  void mark_normal_undefined(Sink& sink);
+  [[nodiscard]] double normal_force(const ContactRecord& contact) const;
+
+  bool contact_force_only_;   // normal_force: contact (F^C_n alone) instead of total
+  bool tangential_enabled_ = true;  // false when the scene's contacts have no friction
+  Histogram normal_;
+  Histogram tangential_;
+  std::array<Histogram, state_count> by_state_;
+  DensityEnsemble normal_densities_;
+  DensityEnsemble tangential_densities_;
+  std::array<DensityEnsemble, state_count> state_densities_;
+  SeriesStatistics statistics_;
+};
+
+}  // namespace thicket::observers
