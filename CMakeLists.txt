@@ -28,11 +28,12 @@ option(THICKET_BUILD_BENCHMARKS "Build the micro-benchmarks" OFF)
 
 include(cmake/ThicketWarnings.cmake)
 include(cmake/ThicketVersion.cmake)
+include(cmake/ThicketLibrary.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS CXX)
-find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem graph)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 # Dependencies point one way: framework <- physics, framework <- graphs <- observers <- app.

@@ -4,7 +4,7 @@
 Each test case is one function; ctest runs `cli_tests.py CASE --thicket BIN --source DIR --workdir DIR`.
 A case passes by returning and fails by raising (AssertionError with a message).
 """
-import argparse
+import case_runner
 import os
 import re
 import shutil
@@ -333,18 +333,5 @@ def version_and_help(ctx):
     ctx.run("frobnicate", expect=1)
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("case")
-    parser.add_argument("--thicket", required=True)
-    parser.add_argument("--source", required=True)
-    parser.add_argument("--workdir", required=True)
-    args = parser.parse_args()
-    shutil.rmtree(args.workdir, ignore_errors=True)
-    os.makedirs(args.workdir)
-    globals()[args.case](Context(os.path.abspath(args.thicket), args.source, args.workdir))
-    print(f"{args.case}: passed")
-
-
 if __name__ == "__main__":
-    main()
+    case_runner.main(globals(), Context)

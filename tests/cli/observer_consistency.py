@@ -8,7 +8,7 @@ recomputed here from the final positions. Same calling convention as cli_tests.p
 returning, fails by raising, and exits with SKIP (77, ctest's SKIP_RETURN_CODE) when an observer
 it checks is not built into this thicket.
 """
-import argparse
+import case_runner
 import math
 import os
 import re
@@ -329,18 +329,5 @@ def huge_friction_mobilizes_nothing(ctx):
                 check(np.allclose(mobilized, sliding_share, rtol=1e-12), f"mobilized {mobilized} vs Z_sliding/Z {sliding_share}")
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("case")
-    parser.add_argument("--thicket", required=True)
-    parser.add_argument("--source", required=True)
-    parser.add_argument("--workdir", required=True)
-    args = parser.parse_args()
-    shutil.rmtree(args.workdir, ignore_errors=True)
-    os.makedirs(args.workdir)
-    globals()[args.case](Context(os.path.abspath(args.thicket), args.source, args.workdir))
-    print(f"{args.case}: passed")
-
-
 if __name__ == "__main__":
-    main()
+    case_runner.main(globals(), Context)

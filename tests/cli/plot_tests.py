@@ -3,7 +3,7 @@
 
 Same calling convention as cli_tests.py: `plot_tests.py CASE --thicket BIN --source DIR --workdir DIR`.
 """
-import argparse
+import case_runner
 import os
 import shutil
 import subprocess
@@ -87,18 +87,5 @@ def skips_what_the_file_does_not_have(ctx):
     check("tangential" in result.stderr, f"no message about the missing tangential distribution:\n{result.stderr}")
 
 
-def main():
-    parser = argparse.ArgumentParser()
-    parser.add_argument("case")
-    parser.add_argument("--thicket", required=True)
-    parser.add_argument("--source", required=True)
-    parser.add_argument("--workdir", required=True)
-    args = parser.parse_args()
-    shutil.rmtree(args.workdir, ignore_errors=True)
-    os.makedirs(args.workdir)
-    globals()[args.case](Context(os.path.abspath(args.thicket), args.source, args.workdir))
-    print(f"{args.case}: passed")
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    case_runner.main(globals(), Context)
