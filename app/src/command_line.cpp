@@ -13,6 +13,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "thicket/app/graph_command.hpp"
 #include "thicket/app/progress_bar.hpp"
 #include "thicket/framework/component_docs.hpp"
 #include "thicket/framework/config_error.hpp"
@@ -36,12 +37,14 @@ constexpr const char* usage_text =
     "                         [--overwrite] [--quiet]\n"
     "  thicket validate SCENE.yaml [--set key.path=value ...]\n"
     "  thicket list [--markdown] [--plugin LIB.so ...]\n"
+    "  thicket graph OUT.h5 [--snapshot K|last] (--format graphml|dot -o FILE | --stats [--subnetwork S])\n"
     "  thicket --help | --version\n"
     "\n"
     "  run        run the scene; writes one HDF5 file (layout: docs/output-format.md)\n"
     "  validate   check the scene and print what it would run, without running it\n"
     "  list       every scene key, force term, observer and trigger, with types, defaults,\n"
-    "             bounds and docs (--markdown: docs/config-reference.md)\n";
+    "             bounds and docs (--markdown: docs/config-reference.md)\n"
+    "  graph      export a stored contact network of a finished run, or print its analyses\n";
 
 // The built-ins, added by explicit calls: no static self-registration.
 void register_builtins(Registry& registry) {
@@ -223,6 +226,7 @@ int run_command_line(const std::vector<std::string>& arguments, std::ostream& ou
     if (command == "run") return command_run(rest, out, err, false);
     if (command == "validate") return command_run(rest, out, err, true);
     if (command == "list") return command_list(rest, out);
+    if (command == "graph") return graph_command(rest, out, err);
     err << "thicket: unknown command '" << command << "'\n" << usage_text;
     return exit_bad_input;
   } catch (const ConfigError& error) {

@@ -1,6 +1,7 @@
 #include "thicket/observers/builtin_observers.hpp"
 
 #include "thicket/observers/coordination_observer.hpp"
+#include "thicket/observers/force_network_observer.hpp"
 #include "thicket/observers/force_distribution_observer.hpp"
 #include "thicket/observers/mobilization_observer.hpp"
 #include "thicket/observers/rheology_observer.hpp"
@@ -16,6 +17,8 @@ void register_builtin_observers(Registry& registry) {
                         [](const Settings& p) { return std::make_unique<ForceDistributionObserver>(p); });
   registry.add_observer(MobilizationObserver::info(),
                         [](const Settings& p) { return std::make_unique<MobilizationObserver>(p); });
+  registry.add_observer(ForceNetworkObserver::info(),
+                        [](const Settings& p) { return std::make_unique<ForceNetworkObserver>(p); });
   registry.add_scene_check(MobilizationObserver::check_scene);
 }
 

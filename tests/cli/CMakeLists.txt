@@ -14,6 +14,7 @@ set(cli_cases
   blow_up_stops_with_a_message
   config_reference_is_up_to_date
   list_explains_every_key
+  graph_command_exports_and_analyses
   version_and_help)
 foreach(case IN LISTS cli_cases)
   add_test(NAME cli.${case}

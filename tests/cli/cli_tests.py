@@ -333,5 +333,52 @@ def version_and_help(ctx):
     ctx.run("frobnicate", expect=1)
 
 
+def graph_command_exports_and_analyses(ctx):
+    """`thicket graph` on a finished run: the export and the statistics agree with what the run stored."""
+    observers = ("  - {type: force_network, every: {strain: 0.05}, frictional: true}\n"
+                 "  - {type: coordination, every: {strain: 0.05}}\n")
+    text = SMALL_SCENE.format(seed=4, strain=0.2, observers=observers).replace("volume_fraction: 0.3",
+                                                                              "volume_fraction: 0.5")
+    out = ctx.path("net.h5")
+    ctx.run("run", ctx.scene("net.yaml", text), "-o", out, "--quiet")
+    with h5py.File(out, "r") as f:
+        group = f["observers/force_network"]
+        kept = sum(1 for name in group if name.startswith("snapshot_"))
+        check(kept == len(group["strain"]) and kept >= 3, f"{kept} snapshots kept, {len(group['strain'])} observed")
+        last = group[f"snapshot_{kept - 1}"]
+        stored_i, stored_j = last["i"][:], last["j"][:]
+        contacts_series = f["observers/coordination/contacts"][:]
+        edges_series = group["all/edges"][:]
+        n = len(f["final/id"])
+    check(np.array_equal(edges_series, contacts_series), "force_network edges differ from coordination contacts")
+
+    graphml = ctx.path("net.graphml")
+    ctx.run("graph", out, "--snapshot", "last", "--format", "graphml", "-o", graphml)
+    import xml.etree.ElementTree as ET
+    ns = {"g": "http://graphml.graphdrawing.org/xmlns"}
+    root = ET.parse(graphml).getroot()
+    nodes = root.findall(".//g:node", ns)
+    edges = root.findall(".//g:edge", ns)
+    check(len(nodes) == n, f"GraphML has {len(nodes)} nodes, the run {n} grains")
+    check(len(edges) == len(stored_i), f"GraphML has {len(edges)} edges, the snapshot {len(stored_i)} contacts")
+    keys = {k.get("attr.name") for k in root.findall("g:key", ns)}
+    for name in ("id", "radius", "species", "normal_force", "theta", "state", "image_x", "branch_x"):
+        check(name in keys, f"GraphML lacks the property {name}: {sorted(keys)}")
+
+    stats = yaml.safe_load(ctx.run("graph", out, "--stats").stdout)
+    for key in ("edges", "vertices_in_contact", "components", "largest_cluster_fraction", "triangles",
+                "clustering", "cycle_rank", "max_core", "percolates"):
+        check(key in stats, f"--stats lacks {key}: {stats}")
+    check(stats["edges"] == len(stored_i) == edges_series[-1], f"--stats edges {stats['edges']}")
+    in_contact = len(set(stored_i) | set(stored_j))
+    check(stats["vertices_in_contact"] == in_contact, f"vertices_in_contact {stats['vertices_in_contact']} != {in_contact}")
+    check(set(stats["percolates"]) == {"x", "y", "z"}, "percolates keys")
+    strong = yaml.safe_load(ctx.run("graph", out, "--stats", "--subnetwork", "strong", "--snapshot", "0").stdout)
+    with h5py.File(out, "r") as f:
+        check(strong["edges"] == f["observers/force_network/strong/edges"][0], "strong edges differ from the run's")
+    result = ctx.run("graph", out, "--snapshot", "999", "--stats", expect=1)
+    check("not stored" in result.stderr, result.stderr)
+
+
 if __name__ == "__main__":
     case_runner.main(globals(), Context)

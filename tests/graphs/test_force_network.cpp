@@ -6,7 +6,7 @@ namespace thicket::graphs {
 namespace {
 
 // Five grains: a chain 0-1-2, a pair 3-4 and no rattler; then grain 5 alone.
-TEST(ForceNetwork, ChainsAndPairsGiveTheirClusterSizes) {
+TEST(ForceNetwork, OneVertexPerGrainOneEdgePerContact) {
   const std::vector<std::uint64_t> ids{10, 11, 12, 13, 14, 15};
   const std::vector<double> radii(6, 0.5);
   std::vector<ContactRecord> contacts(3);
@@ -22,12 +22,13 @@ TEST(ForceNetwork, ChainsAndPairsGiveTheirClusterSizes) {
   EXPECT_EQ(boost::num_vertices(network), 6u);
   EXPECT_EQ(boost::num_edges(network), 3u);
   EXPECT_EQ(network[5].id, 15u);
-  EXPECT_EQ(cluster_sizes(network), (std::vector<std::size_t>{3, 2}));
 
   // theta = F_n / <F_n> with <F_n> = 2: the edge 1-2 carries theta 1.5.
   const auto [edge, found] = boost::edge(1, 2, network);
   ASSERT_TRUE(found);
   EXPECT_DOUBLE_EQ(network[edge].theta, 1.5);
+  // The edge remembers which grain its branch and image are seen from.
+  EXPECT_EQ(network[edge].from_grain, 1u);
 }
 
 }  // namespace

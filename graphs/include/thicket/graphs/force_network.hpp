@@ -1,7 +1,6 @@
 #pragma once
 #include <array>
 #include <cstdint>
-#include <vector>
 
 #include <boost/graph/adjacency_list.hpp>
 
@@ -17,8 +16,11 @@ struct Grain {
   Vec3 position = Vec3::Zero();
 };
 
-// An edge: one contact, with the forces and the periodic image of its branch vector.
+// An edge: one contact, with the forces and the periodic image of its branch vector. The
+// branch, image and tangential force are seen from grain `from_grain` (the snapshot's i): an
+// undirected edge does not remember its orientation, and the winding of a cycle needs it.
 struct Contact {
+  std::size_t from_grain = 0;           // vertex index of i; the other end is j
   double normal_force = 0.0;            // total normal force (contact + lubrication), repulsive > 0
   double normal_contact_force = 0.0;    // contact part only
   Vec3 tangential_force = Vec3::Zero();
@@ -33,9 +35,5 @@ using ForceNetwork = boost::adjacency_list<boost::vecS, boost::vecS, boost::undi
 // The contact network of a snapshot (needs positions and contacts): one vertex per particle,
 // in snapshot order, one edge per contact.
 [[nodiscard]] ForceNetwork build_force_network(const SnapshotView& snapshot);
-
-// Sizes of the connected clusters of two or more grains, largest first; isolated grains
-// (rattlers, no contact) are not clusters and are counted by the caller from degree zero.
-[[nodiscard]] std::vector<std::size_t> cluster_sizes(const ForceNetwork& network);
 
 }  // namespace thicket::graphs
