@@ -365,6 +365,12 @@ def graph_command_exports_and_analyses(ctx):
     for name in ("id", "radius", "species", "normal_force", "theta", "state", "image_x", "branch_x"):
         check(name in keys, f"GraphML lacks the property {name}: {sorted(keys)}")
 
+    # NetworkX (Debian's python3-networkx) reads the export: the docs' three lines.
+    import networkx as nx
+    graph = nx.read_graphml(graphml)
+    check(graph.number_of_nodes() == n and graph.number_of_edges() == len(stored_i), "NetworkX read other counts")
+    strong_edges = graph.edge_subgraph(e for e, d in graph.edges.items() if d["theta"] > 1).number_of_edges()
+
     stats = yaml.safe_load(ctx.run("graph", out, "--stats").stdout)
     for key in ("edges", "vertices_in_contact", "components", "largest_cluster_fraction", "triangles",
                 "clustering", "cycle_rank", "max_core", "percolates"):
@@ -376,6 +382,8 @@ def graph_command_exports_and_analyses(ctx):
     strong = yaml.safe_load(ctx.run("graph", out, "--stats", "--subnetwork", "strong", "--snapshot", "0").stdout)
     with h5py.File(out, "r") as f:
         check(strong["edges"] == f["observers/force_network/strong/edges"][0], "strong edges differ from the run's")
+    last_strong = yaml.safe_load(ctx.run("graph", out, "--stats", "--subnetwork", "strong").stdout)
+    check(last_strong["edges"] == strong_edges, f"strong edges: thicket {last_strong['edges']}, NetworkX {strong_edges}")
     result = ctx.run("graph", out, "--snapshot", "999", "--stats", expect=1)
     check("not stored" in result.stderr, result.stderr)
 
