@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "thicket/graphs/betweenness.hpp"
+#include "thicket/graphs/force_chains.hpp"
 #include "thicket/graphs/graph_export.hpp"
 #include "thicket/graphs/network_statistics.hpp"
 
@@ -39,6 +40,30 @@ ComponentInfo ForceNetworkObserver::info() {
   format.default_value = "none";
   format.choices = {"none", "graphml", "dot"};
   schema->add(std::move(format));
+  ParameterSpec angle;
+  angle.name = "chain_angle";
+  angle.type = ParameterType::real;
+  angle.doc = "force chains (Peters et al. 2005): largest angle, in degrees, between a link and both grains' major "
+              "principal stress directions";
+  angle.default_value = "45";
+  angle.bounds.min = 0.0;
+  angle.bounds.min_inclusive = false;
+  angle.bounds.max = 90.0;
+  schema->add(std::move(angle));
+  ParameterSpec factor;
+  factor.name = "chain_stress_factor";
+  factor.type = ParameterType::real;
+  factor.doc = "force chains: a grain is highly stressed when |sigma_1| exceeds this times the mean |sigma_1|";
+  factor.default_value = "1";
+  factor.bounds.min = 0.0;
+  schema->add(std::move(factor));
+  ParameterSpec length;
+  length.name = "chain_min_length";
+  length.type = ParameterType::integer;
+  length.doc = "force chains: the fewest grains a chain has";
+  length.default_value = "3";
+  length.bounds.min = 2.0;
+  schema->add(std::move(length));
   return {"force_network", schema->doc(), schema};
 }
 
@@ -46,6 +71,9 @@ ForceNetworkObserver::ForceNetworkObserver(const Settings& params)
     : keep_contacts_(params.boolean("keep_contacts")),
       export_format_(params.text("export")),
       betweenness_(params.boolean("betweenness")) {
+  chains_.angle_degrees = params.real("chain_angle");
+  chains_.stress_factor = params.real("chain_stress_factor");
+  chains_.min_length = static_cast<std::size_t>(params.integer("chain_min_length"));
   subnetworks_.push_back("all");
   for (const std::string name : {"strong", "weak", "frictional", "sliding"}) {
     if (params.boolean(name)) subnetworks_.push_back(name);
@@ -59,6 +87,16 @@ void ForceNetworkObserver::observe(const SnapshotView& snapshot, Sink& sink) {
     Sink& group = sink.group(name);
     SeriesStatistics& statistics = statistics_[name];
     for (const auto& [quantity, value] : s.named_values()) statistics.record(group, quantity, value);
+  }
+  {
+    const graphs::ForceChains chains = graphs::find_force_chains(network, chains_);
+    Sink& group = sink.group("chains");
+    SeriesStatistics& statistics = statistics_["chains"];
+    const auto grains = static_cast<double>(boost::num_vertices(network));
+    statistics.record(group, "count", static_cast<double>(chains.chains.size()));
+    statistics.record(group, "grain_fraction", grains > 0 ? static_cast<double>(chains.grains_in_chains) / grains : 0.0);
+    statistics.record(group, "mean_length", chains.mean_length);
+    statistics.record(group, "longest", static_cast<double>(chains.longest));
   }
   if (betweenness_) {
     const std::vector<double> b = graphs::betweenness_centrality(network);

@@ -51,6 +51,8 @@ TEST(ForceNetworkObserver, RecordsTheHandCountedAnalysesPerSubnetwork) {
   const MemorySink& strong = sink.child("strong");  // on by default
   EXPECT_EQ(strong.dataset("edges").values.at(0), 1.0);
   EXPECT_FALSE(sink.has_child("weak"));
+  // Force chains need three aligned, highly stressed grains: this network has none.
+  EXPECT_EQ(sink.child("chains").dataset("count").values.at(0), 0.0);
   // The contact list is kept for `thicket graph`, and the GraphML text names every grain.
   EXPECT_TRUE(sink.has_child("snapshot_0"));
   EXPECT_EQ(sink.child("snapshot_0").dataset("i").values.size(), 4u);

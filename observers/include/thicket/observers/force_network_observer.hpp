@@ -5,6 +5,7 @@
 
 #include "thicket/framework/observer.hpp"
 #include "thicket/framework/registry.hpp"
+#include "thicket/graphs/force_chains.hpp"
 #include "thicket/observers/contact_archive.hpp"
 #include "thicket/observers/series_statistics.hpp"
 
@@ -27,6 +28,7 @@ class ForceNetworkObserver final : public Observer {
   bool keep_contacts_;
   std::string export_format_;
   bool betweenness_;
+  graphs::ForceChainParameters chains_;
   ContactArchiveWriter archive_;
   std::int64_t observed_ = 0;
   std::map<std::string, SeriesStatistics> statistics_;
