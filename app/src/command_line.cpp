@@ -14,6 +14,7 @@
 #include <boost/program_options.hpp>
 
 #include "thicket/app/graph_command.hpp"
+#include "thicket/app/option_parsing.hpp"
 #include "thicket/app/progress_bar.hpp"
 #include "thicket/framework/component_docs.hpp"
 #include "thicket/framework/config_error.hpp"
@@ -124,16 +125,8 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
         "summary", po::value(&summary_file), "write the run's figures as YAML to this file")(
         "overwrite", "replace an existing output file")("quiet,q", "no progress output");
   }
-  po::options_description hidden;
   std::string scene_file;
-  hidden.add_options()("scene", po::value(&scene_file));
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("scene", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(arguments).options(all).positional(positional).run(), vm);
-  po::notify(vm);
+  const po::variables_map vm = parse_with_positional(arguments, options, scene_file);
   if (vm.count("help") != 0u) {
     out << options << "\n";
     return exit_ok;

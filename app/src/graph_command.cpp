@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "thicket/app/command_line.hpp"
+#include "thicket/app/option_parsing.hpp"
 #include "thicket/framework/hdf5_output.hpp"
 #include "thicket/graphs/graph_export.hpp"
 #include "thicket/graphs/network_statistics.hpp"
@@ -65,15 +66,7 @@ int graph_command(const std::vector<std::string>& arguments, std::ostream& out, 
       "stats", "print the analyses of the snapshot as YAML instead of exporting")(
       "subnetwork", po::value(&subnetwork), "all (default), strong, weak, frictional or sliding")(
       "observer", po::value(&observer), "name of the force_network observer in the run (default force_network)");
-  po::options_description hidden;
-  hidden.add_options()("file", po::value(&file));
-  po::options_description all;
-  all.add(options).add(hidden);
-  po::positional_options_description positional;
-  positional.add("file", 1);
-  po::variables_map vm;
-  po::store(po::command_line_parser(arguments).options(all).positional(positional).run(), vm);
-  po::notify(vm);
+  const po::variables_map vm = parse_with_positional(arguments, options, file);
   if (vm.count("help") != 0u) {
     out << options << "\n";
     return exit_ok;

@@ -2,18 +2,9 @@
 
 #include <stdexcept>
 
+#include "thicket/framework/vector_datasets.hpp"
+
 namespace thicket::observers {
-namespace {
-
-std::vector<double> flatten(const std::vector<Vec3>& vectors) {
-  std::vector<double> flat;
-  flat.reserve(3 * vectors.size());
-  for (const Vec3& v : vectors) flat.insert(flat.end(), {v.x(), v.y(), v.z()});
-  return flat;
-}
-
-}  // namespace
-
 void ContactArchiveWriter::write(const SnapshotView& snapshot, Sink& group) {
   const std::size_t n = snapshot.particle_count();
   if (kept_ == 0) {
@@ -32,7 +23,7 @@ void ContactArchiveWriter::write(const SnapshotView& snapshot, Sink& group) {
   out.set_attribute("shear_offset", snapshot.box.shear_offset);
   out.set_attribute("shear_rate", snapshot.box.shear_rate);
   out.write("box_size", std::vector<double>{snapshot.box.size.x(), snapshot.box.size.y(), snapshot.box.size.z()}, {3});
-  out.write("position", flatten(std::vector<Vec3>(snapshot.positions.begin(), snapshot.positions.end())), {n, 3});
+  write_vectors(out, "position", snapshot.positions);
 
   const std::size_t k = snapshot.contacts.size();
   std::vector<std::int64_t> i(k), j(k), state(k), image(3 * k);

@@ -3,16 +3,10 @@
 #include <stdexcept>
 
 #include "thicket/framework/hdf5_output.hpp"
+#include "thicket/framework/vector_datasets.hpp"
 
 namespace thicket::physics {
 namespace {
-
-std::vector<double> flatten(const std::vector<Vec3>& vectors) {
-  std::vector<double> flat;
-  flat.reserve(3 * vectors.size());
-  for (const Vec3& v : vectors) flat.insert(flat.end(), {v.x(), v.y(), v.z()});
-  return flat;
-}
 
 // /final/contacts, if present (a file from before friction has none: all springs relaxed).
 std::vector<TangentialSpring> read_springs(const Hdf5Input& input, const std::string& path) {
@@ -45,9 +39,9 @@ void write_final_state(Sink& group, const ParticleSystem& particles, const LeesE
   std::vector<double> diameters(n);
   for (std::size_t k = 0; k < n; ++k) diameters[k] = 2.0 * particles.radius[k];
   group.write("id", ids, {n});
-  group.write("position", flatten(particles.position), {n, 3});
-  group.write("velocity", flatten(particles.velocity), {n, 3});
-  group.write("angular_velocity", flatten(particles.angular_velocity), {n, 3});
+  write_vectors(group, "position", particles.position);
+  write_vectors(group, "velocity", particles.velocity);
+  write_vectors(group, "angular_velocity", particles.angular_velocity);
   group.write("diameter", diameters, {n});
   const std::vector<double> size{box.size().x(), box.size().y(), box.size().z()};
   group.write("box_size", size, {3});
