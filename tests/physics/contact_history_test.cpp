@@ -25,6 +25,8 @@
 #include "thicket/physics/random_insertion_packer.hpp"
 #include "thicket/physics/species_mix.hpp"
 
+#include "scene_fixture.hpp"
+
 namespace thicket::physics {
 namespace {
 
@@ -242,27 +244,7 @@ TEST(ContactHistory, StickingSpringKeepsItsStretchThroughALeesEdwardsCrossing) {
   EXPECT_NEAR(f_t, expected, 0.02 * expected);
 }
 
-class FrictionScene : public ::testing::Test {
- protected:
-  FrictionScene() { register_components(registry_); }
-
-  Settings scene(const std::string& yaml) {
-    const SettingsBuilder builder("scene.yaml", ::testing::TempDir());
-    Settings settings = builder.build(YAML::Load(yaml), scene_schema(registry_));
-    registry_.check_scene(settings);
-    return settings;
-  }
-
-  std::string error_key(const std::string& yaml) {
-    try {
-      (void)registry_.make_physics(scene(yaml));
-    } catch (const ConfigError& error) {
-      return error.key_path();
-    }
-    return "";
-  }
-
-  Registry registry_;
+class FrictionScene : public SceneFixture {
 };
 
 const std::string two_spheres = R"(

@@ -16,35 +16,12 @@
 #include "thicket/physics/components.hpp"
 #include "thicket/physics/compression_packer.hpp"
 
+#include "scene_fixture.hpp"
+
 namespace thicket::physics {
 namespace {
 
-class DemScene : public ::testing::Test {
- protected:
-  DemScene() { register_components(registry_); }
-
-  // Validated and checked, as load_scene does it.
-  Settings scene(const std::string& yaml) {
-    const SettingsBuilder builder("scene.yaml", ::testing::TempDir());
-    Settings settings = builder.build(YAML::Load(yaml), scene_schema(registry_));
-    registry_.check_scene(settings);
-    return settings;
-  }
-
-  // The key path of the ConfigError the scene raises (checks or factory); "" if none.
-  std::string error_key(const std::string& yaml) {
-    try {
-      const Settings settings = scene(yaml);
-      (void)registry_.make_physics(settings);
-    } catch (const ConfigError& error) {
-      last_message_ = error.what();
-      return error.key_path();
-    }
-    return "";
-  }
-
-  Registry registry_;
-  std::string last_message_;
+class DemScene : public SceneFixture {
 };
 
 const std::string run = "run: {steps: 10}\n";

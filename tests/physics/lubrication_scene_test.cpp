@@ -11,40 +11,19 @@
 #include "thicket/physics/components.hpp"
 #include "thicket/physics/dem_scene.hpp"
 
+#include "scene_fixture.hpp"
+
 namespace thicket::physics {
 namespace {
 
-class LubricationScene : public ::testing::Test {
+class LubricationScene : public SceneFixture {
  protected:
-  LubricationScene() { register_components(registry_); }
-
-  Settings scene(const std::string& yaml) {
-    const SettingsBuilder builder("scene.yaml", ::testing::TempDir());
-    Settings settings = builder.build(YAML::Load(yaml), scene_schema(registry_));
-    registry_.check_scene(settings);
-    return settings;
-  }
-
-  // The key path of the ConfigError the scene raises (checks or factory); "" if none.
-  std::string error_key(const std::string& yaml) {
-    try {
-      (void)registry_.make_physics(scene(yaml));
-    } catch (const ConfigError& error) {
-      last_message_ = error.what();
-      return error.key_path();
-    }
-    return "";
-  }
-
   static std::string fact(const DemModule& module, const std::string& key) {
     for (const auto& [name, value] : module.facts()) {
       if (name == key) return value;
     }
     return "";
   }
-
-  Registry registry_;
-  std::string last_message_;
 };
 
 // 40 spheres of d = 1 and 1.4 at rho = 1 with contacts, drag and lubrication: the viscous time
