@@ -1,6 +1,7 @@
 #pragma once
 // Internal to thicket::framework: short ways to declare the framework's own parameters.
-// (Designated initializers would read better, but GCC 12 warns on every omitted member.)
+// (Observers use designated initializers instead; cmake/ThicketWarnings.cmake turns off GCC's
+// -Wmissing-field-initializers for them. Either form declares the same ParameterSpec.)
 #include <string>
 #include <utility>
 

@@ -40,30 +40,22 @@ ComponentInfo ForceNetworkObserver::info() {
   format.default_value = "none";
   format.choices = {"none", "graphml", "dot"};
   schema->add(std::move(format));
-  ParameterSpec angle;
-  angle.name = "chain_angle";
-  angle.type = ParameterType::real;
-  angle.doc = "force chains (Peters et al. 2005): largest angle, in degrees, between a link and both grains' major "
-              "principal stress directions";
-  angle.default_value = "45";
-  angle.bounds.min = 0.0;
-  angle.bounds.min_inclusive = false;
-  angle.bounds.max = 90.0;
-  schema->add(std::move(angle));
-  ParameterSpec factor;
-  factor.name = "chain_stress_factor";
-  factor.type = ParameterType::real;
-  factor.doc = "force chains: a grain is highly stressed when |sigma_1| exceeds this times the mean |sigma_1|";
-  factor.default_value = "1";
-  factor.bounds.min = 0.0;
-  schema->add(std::move(factor));
-  ParameterSpec length;
-  length.name = "chain_min_length";
-  length.type = ParameterType::integer;
-  length.doc = "force chains: the fewest grains a chain has";
-  length.default_value = "3";
-  length.bounds.min = 2.0;
-  schema->add(std::move(length));
+  schema->add({.name = "chain_angle",
+               .type = ParameterType::real,
+               .doc = "force chains (Peters et al. 2005): largest angle, in degrees, between a link and both "
+                      "grains' major principal stress directions",
+               .default_value = "45",
+               .bounds = {.min = 0.0, .max = 90.0, .min_inclusive = false}});
+  schema->add({.name = "chain_stress_factor",
+               .type = ParameterType::real,
+               .doc = "force chains: a grain is highly stressed when |sigma_1| exceeds this times the mean |sigma_1|",
+               .default_value = "1",
+               .bounds = {.min = 0.0}});
+  schema->add({.name = "chain_min_length",
+               .type = ParameterType::integer,
+               .doc = "force chains: the fewest grains a chain has",
+               .default_value = "3",
+               .bounds = {.min = 2.0}});
   return {"force_network", schema->doc(), schema};
 }
 
