@@ -255,6 +255,8 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
   DemOptions options;
   options.timestep = choice.timestep;
   options.fluid_viscosity = viscosity;
+  options.threads = static_cast<int>(integrator.integer("threads"));
+  options.neighbour_skin = integrator.real("neighbour_skin");
   options.facts = std::move(facts);
   const bool has_pair_term = forces.has("contact") || forces.has("lubrication");
   if (has_pair_term) {

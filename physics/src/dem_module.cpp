@@ -25,9 +25,10 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
     : particles_(std::move(particles)),
       box_(std::move(box)),
       terms_(std::move(terms)),
-      integrator_(options.timestep),
+      buffers_(options.threads),
+      integrator_(options.timestep, options.threads),
       options_(std::move(options)) {
-  for (std::size_t k = 0; k < particles_.size(); ++k) box_.wrap(particles_.position[k], particles_.velocity[k]);
+  wrap_into_box(particles_);
   // The one place that decides whether a fluid is modelled: any hydrodynamic term says so.
   for (const auto& term : terms_) {
     const std::optional<double> viscosity = term->suspending_fluid_viscosity();
@@ -52,15 +53,37 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
 }
 
 ForceContext DemModule::force_context() const {
-  return ForceContext{box_, neighbours_ ? neighbours_->pairs() : std::span<const NeighbourPair>{},
-                      integrator_.timestep()};
+  ForceContext context{box_, neighbours_ ? neighbours_->pairs() : std::span<const NeighbourPair>{},
+                       integrator_.timestep()};
+  if (neighbours_) {
+    context.frame = neighbours_->frame(box_);
+    context.pair_generation = neighbours_->builds();
+  }
+  // The module's buffers are const here only because the context is built in const methods
+  // (snapshots), which never add forces.
+  context.buffers = const_cast<PairForceBuffers*>(&buffers_);
+  return context;
+}
+
+void DemModule::wrap_into_box(ParticleSystem& particles) const {
+  for (std::size_t k = 0; k < particles.size(); ++k) box_.wrap(particles.position[k], particles.velocity[k]);
+}
+
+void DemModule::rebuild_neighbours() {
+  const ForceContext context = force_context();
+  for (const auto& term : terms_) term->release_pairs(context, particles_);
+  wrap_into_box(particles_);
+  neighbours_->build(particles_.position, particles_.radius, box_);
 }
 
 void DemModule::evaluate_forces(bool advance_history) {
   particles_.clear_forces();
   ForceContext context = force_context();
   context.advance_history = advance_history;
+  const bool threaded = buffers_.threads() > 1 && context.pairs.size() >= min_pairs_per_parallel_loop;
+  if (threaded) buffers_.clear(particles_.size());
   for (const auto& term : terms_) term->add_forces(context, particles_);
+  if (threaded) buffers_.add_into(particles_);
 }
 
 void DemModule::check_state() const {
@@ -71,10 +94,17 @@ void DemModule::check_state() const {
 
 void DemModule::step() {
   integrator_.kick(particles_);
-  // The half-step velocities are the ones the drift uses: count them before wrapping changes v_x.
-  if (neighbours_) neighbours_->add_displacements(particles_.velocity, integrator_.timestep());
+  // The half-step velocities are the ones the drift uses, at the positions before it.
+  if (neighbours_) {
+    neighbours_->add_displacements(particles_.position, particles_.velocity, box_.shear_rate(),
+                                   integrator_.timestep());
+  }
   integrator_.drift(particles_, box_);
-  if (neighbours_ && neighbours_->needs_rebuild(box_)) neighbours_->build(particles_.position, particles_.radius, box_);
+  if (neighbours_) {
+    if (neighbours_->needs_rebuild(box_)) rebuild_neighbours();
+  } else {
+    wrap_into_box(particles_);  // nothing refers to images: keep the positions in the box
+  }
   evaluate_forces();
   integrator_.kick(particles_);
 
@@ -100,9 +130,13 @@ const SnapshotView& DemModule::snapshot(Needs needs) {
   view_.ids = particles_.id;
   view_.radii = particles_.radius;
   view_.species = particles_.species;
-  if (needs.has(Need::positions)) view_.positions = particles_.position;
+  // Observers see the positions in the box (and the velocities that go with them).
+  wrapped_positions_ = particles_.position;
+  wrapped_velocities_ = particles_.velocity;
+  for (std::size_t k = 0; k < particles_.size(); ++k) box_.wrap(wrapped_positions_[k], wrapped_velocities_[k]);
+  if (needs.has(Need::positions)) view_.positions = wrapped_positions_;
   if (needs.has(Need::velocities)) {
-    view_.velocities = particles_.velocity;
+    view_.velocities = wrapped_velocities_;
     view_.angular_velocities = particles_.angular_velocity;
   }
   // Contacts and stress come from the stored last force evaluation: nothing is recomputed,
@@ -112,6 +146,11 @@ const SnapshotView& DemModule::snapshot(Needs needs) {
     contact_records_.clear();
     for (const auto& term : terms_) term->describe_contacts(contact_records_);
     for (const auto& term : terms_) term->annotate_contacts(contact_records_);
+    // The terms give the image of the neighbour list's frame; observers get the one that
+    // joins the wrapped positions (the branch is the same vector).
+    for (ContactRecord& record : contact_records_) {
+      record.image = box_.minimum_image(wrapped_positions_[record.i], wrapped_positions_[record.j]).image;
+    }
     view_.contacts = contact_records_;
   }
   if (needs.has(Need::stress)) {
@@ -124,13 +163,19 @@ const SnapshotView& DemModule::snapshot(Needs needs) {
   return view_;
 }
 
+ParticleSystem DemModule::wrapped_particles() const {
+  ParticleSystem wrapped = particles_;
+  wrap_into_box(wrapped);
+  return wrapped;
+}
+
 void DemModule::write_state(Sink& group) const {
   std::vector<TangentialSpring> springs;
   for (const auto& term : terms_) {
-    const std::span<const TangentialSpring> held = term->tangential_springs();
+    const std::vector<TangentialSpring> held = term->tangential_springs(particles_);
     springs.insert(springs.end(), held.begin(), held.end());
   }
-  write_final_state(group, particles_, box_, clock_, springs);
+  write_final_state(group, wrapped_particles(), box_, clock_, springs);
 }
 
 std::vector<std::pair<std::string, std::string>> DemModule::facts() const {
@@ -152,6 +197,8 @@ std::vector<std::pair<std::string, std::string>> DemModule::facts() const {
   } else {
     facts.emplace_back("neighbour_list", "none (no pair term)");
   }
+  facts.emplace_back("threads", std::to_string(buffers_.threads()) +
+                                    " (OpenMP; bitwise reproducible for a fixed thread count)");
   return facts;
 }
 

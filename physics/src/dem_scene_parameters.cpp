@@ -127,6 +127,15 @@ std::vector<ParameterSpec> dem_scene_parameters() {
                         1.0, inclusive));
   integrator->add(declare("allow_unstable", ParameterType::boolean,
                           "accept a fixed timestep above the stability limit (t_c/10, 2 tau_drag, tau_v, 2 m_eff/gamma_n)", "false"));
+  integrator->add(above(declare("threads", ParameterType::integer,
+                                "OpenMP threads of the force loops and updates; the same count gives bitwise the same "
+                                "run, other counts agree to round-off",
+                                "1"),
+                        1.0, inclusive));
+  integrator->add(above(declare("neighbour_skin", ParameterType::real,
+                                "Verlet-list skin in units of the smallest diameter: larger lists, rarer rebuilds",
+                                "0.3"),
+                        0.0, exclusive));
   specs.push_back(of(declare("integrator", ParameterType::section, "the time integration", "{}"), integrator));
   return specs;
 }

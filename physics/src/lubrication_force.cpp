@@ -7,6 +7,8 @@
 
 #include <Eigen/Geometry>  // cross products
 
+#include "pair_ranges.hpp"
+
 namespace thicket::physics {
 
 LubricationForce::LubricationForce(const LubricationParameters& parameters, double largest_radius)
@@ -19,24 +21,39 @@ LubricationForce::LubricationForce(const LubricationParameters& parameters, doub
 }
 
 void LubricationForce::add_forces(const ForceContext& context, ParticleSystem& particles) {
-  pairs_.clear();
+  const std::size_t threads = context.buffers ? static_cast<std::size_t>(context.buffers->threads()) : 1;
+  pairs_.resize(threads);
+  for (auto& list : pairs_) list.clear();
+  for_pair_ranges(context, particles, [&](int thread, std::size_t begin, std::size_t end, Vec3* force, Vec3* torque) {
+    add_range(context, particles, begin, end, force, torque, pairs_[static_cast<std::size_t>(thread)]);
+  });
+}
+
+void LubricationForce::add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin,
+                                 std::size_t end, Vec3* force, Vec3* torque,
+                                 std::vector<LubricatedPair>& lubricated) const {
   const bool full = parameters_.model == LubricationModel::full;
-  for (const NeighbourPair& pair : context.pairs) {
-    const double a_i = particles.radius[pair.i];
-    const double a_j = particles.radius[pair.j];
+  const PairFrame frame = context.pair_frame();
+  const Vec3* position = particles.position.data();
+  const Vec3* velocity = particles.velocity.data();
+  const double* radius = particles.radius.data();
+  for (std::size_t p = begin; p < end; ++p) {
+    const NeighbourPair& pair = context.pairs[p];
+    const double a_i = radius[pair.i];
+    const double a_j = radius[pair.j];
     const double touching = a_i + a_j;
     const double mean_radius = 0.5 * touching;
     const double reach = touching + parameters_.gap_max * mean_radius;
-    const MinimumImage separation = context.box.minimum_image(particles.position[pair.i], particles.position[pair.j]);
-    const double distance_sq = separation.branch.squaredNorm();
+    const Vec3 branch = position[pair.j] - position[pair.i] + frame.shift(pair.image);
+    const double distance_sq = branch.squaredNorm();
     if (distance_sq >= reach * reach) continue;  // h >= h_max: cut to zero, no shift
 
     const double distance = std::sqrt(distance_sq);
-    const Vec3 n = separation.branch / distance;
+    const Vec3 n = branch / distance;
     const double effective_gap = std::max(distance - touching, parameters_.gap_min * mean_radius);
-    // v_ij = v_i - v_j(image) = -(v_j(image) - v_i): the Lees-Edwards image velocity included.
-    const Vec3 v_ij = -context.box.relative_velocity(particles.velocity[pair.i], particles.velocity[pair.j],
-                                                     separation.image);
+    // v_ij = v_i - v_j(image): the Lees-Edwards image velocity included.
+    Vec3 v_ij = velocity[pair.i] - velocity[pair.j];
+    v_ij.x() -= frame.velocity_x(pair.image);
     const double approach = v_ij.dot(n);
     const LubricationResistance resistance =
         lubrication_resistance(parameters_.model, parameters_.viscosity, a_i, a_j, effective_gap);
@@ -53,32 +70,42 @@ void LubricationForce::add_forces(const ForceContext& context, ParticleSystem& p
       // Y^C_11 seen from j (Y^C_12 is symmetric).
       const Vec3 slide = v_ij.cross(n);
       const auto tangential = [&n](const Vec3& w) { return Vec3(w - w.dot(n) * n); };
-      particles.torque[pair.i] +=
+      torque[pair.i] +=
           -resistance.pump_i * slide - tangential(resistance.rotation_i * omega_i + resistance.rotation_ij * omega_j);
-      particles.torque[pair.j] +=
+      torque[pair.j] +=
           -resistance.pump_j * slide - tangential(resistance.rotation_j * omega_j + resistance.rotation_ij * omega_i);
     }
-    particles.force[pair.i] += force_on_i;
-    particles.force[pair.j] -= force_on_i;
+    force[pair.i] += force_on_i;
+    force[pair.j] -= force_on_i;
 
     // "Touching" by the test ContactForce uses, so the records of the same pairs are annotated.
-    pairs_.push_back({pair.i, pair.j, separation.branch, force_on_i, distance_sq < touching * touching});
+    lubricated.push_back({pair.i, pair.j, branch, force_on_i, distance_sq < touching * touching});
   }
+}
+
+std::vector<LubricatedPair> LubricationForce::pairs() const {
+  std::vector<LubricatedPair> all;
+  for (const auto& list : pairs_) all.insert(all.end(), list.begin(), list.end());
+  return all;
 }
 
 void LubricationForce::add_stress(const ForceContext& context, const ParticleSystem& particles,
                                   StressParts& stress) const {
   (void)particles;
   Mat3 sum = Mat3::Zero();
-  for (const LubricatedPair& pair : pairs_) sum += pair.branch * pair.force_on_i.transpose();
+  for (const auto& list : pairs_) {
+    for (const LubricatedPair& pair : list) sum += pair.branch * pair.force_on_i.transpose();
+  }
   stress.lubrication += 0.5 * (sum + sum.transpose()) / context.box.volume();
 }
 
 void LubricationForce::annotate_contacts(std::vector<ContactRecord>& contacts) const {
   // The touching pairs sorted by (i, j), so the records may come in any order.
   std::vector<const LubricatedPair*> touching;
-  for (const LubricatedPair& pair : pairs_) {
-    if (pair.touching) touching.push_back(&pair);
+  for (const auto& list : pairs_) {
+    for (const LubricatedPair& pair : list) {
+      if (pair.touching) touching.push_back(&pair);
+    }
   }
   const auto key_of = [](const LubricatedPair* pair) { return std::make_tuple(pair->i, pair->j); };
   std::sort(touching.begin(), touching.end(),

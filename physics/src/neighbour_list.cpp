@@ -38,8 +38,12 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const doubl
       for (const std::uint32_t j : grid.members(cell)) {
         if (j <= i) continue;
         const double listed = radii[i] + radii[j] + reach_ + skin_;
-        if (box.minimum_image(positions[i], positions[j]).branch.squaredNorm() < listed * listed) {
-          pairs_.push_back({i, j});
+        const MinimumImage separation = box.minimum_image(positions[i], positions[j]);
+        if (separation.branch.squaredNorm() < listed * listed) {
+          // |image| <= 1 in each direction: the box is at least twice the cutoff.
+          pairs_.push_back({i, j,
+                            {static_cast<std::int8_t>(separation.image[0]), static_cast<std::int8_t>(separation.image[1]),
+                             static_cast<std::int8_t>(separation.image[2])}});
         }
       }
     }
@@ -50,15 +54,20 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const doubl
   }
   displacement_.assign(n, Vec3::Zero());
   max_displacement_ = 0.0;
+  cutoff_ = cutoff;
+  offset_at_build_ = box.offset();
   shift_at_build_ = box.travelled_shift();
   built_ = true;
   ++builds_;
 }
 
-void NeighbourList::add_displacements(std::span<const Vec3> velocities, double dt) {
+void NeighbourList::add_displacements(std::span<const Vec3> positions, std::span<const Vec3> velocities,
+                                      double shear_rate, double dt) {
   double max_sq = max_displacement_ * max_displacement_;
   for (std::size_t k = 0; k < velocities.size(); ++k) {
-    displacement_[k] += velocities[k] * dt;
+    Vec3 relative = velocities[k];
+    relative.x() -= shear_rate * positions[k].y();
+    displacement_[k] += relative * dt;
     max_sq = std::max(max_sq, displacement_[k].squaredNorm());
   }
   max_displacement_ = std::sqrt(max_sq);
@@ -66,8 +75,15 @@ void NeighbourList::add_displacements(std::span<const Vec3> velocities, double d
 
 bool NeighbourList::needs_rebuild(const LeesEdwardsBox& box) const {
   if (!built_) return true;
-  const double image_motion = std::abs(box.travelled_shift() - shift_at_build_);
-  return 2.0 * max_displacement_ + image_motion >= skin_;
+  // gdot t_b = (shift travelled since the build) / Ly.
+  const double affine = std::abs(box.travelled_shift() - shift_at_build_) / box.size().y() * cutoff_;
+  // A non-finite displacement (a blown-up particle) asks for none: the grid could not place
+  // it, and the guard names the particle after the step.
+  return 2.0 * max_displacement_ + affine >= skin_;
+}
+
+PairFrame NeighbourList::frame(const LeesEdwardsBox& box) const {
+  return {box.size(), offset_at_build_ + (box.travelled_shift() - shift_at_build_), box.image_velocity().x()};
 }
 
 }  // namespace thicket::physics

@@ -78,7 +78,8 @@ RelaxationResult OverlapRelaxation::relax(std::span<Vec3> positions, std::span<c
       mixing = mixing_start;
       since_negative = 0;
     }
-    list.add_displacements(velocities, step);
+    // FIRE moves the particles with no imposed flow: all of the motion counts.
+    list.add_displacements(positions, velocities, 0.0, step);
     Vec3 unused = Vec3::Zero();
     for (std::size_t k = 0; k < n; ++k) {
       positions[k] += step * velocities[k];

@@ -4,26 +4,43 @@
 #include <stdexcept>
 
 namespace thicket::physics {
+namespace {
 
-VelocityVerlet::VelocityVerlet(double timestep) : dt_(timestep) {
+// Below this many particles a per-particle loop runs on one thread: the fork costs more.
+constexpr std::size_t min_particles_per_parallel_loop = 4096;
+
+}  // namespace
+
+VelocityVerlet::VelocityVerlet(double timestep, int threads) : dt_(timestep), threads_(threads) {
   if (!(timestep > 0.0) || !std::isfinite(timestep)) {
     throw std::invalid_argument("VelocityVerlet: the time step must be positive and finite");
   }
+  if (threads < 1) throw std::invalid_argument("VelocityVerlet: at least one thread");
 }
 
 void VelocityVerlet::kick(ParticleSystem& particles) const {
   const double half = 0.5 * dt_;
-  for (std::size_t k = 0; k < particles.size(); ++k) {
-    particles.velocity[k] += (half / particles.mass[k]) * particles.force[k];
-    particles.angular_velocity[k] += (half / particles.inertia[k]) * particles.torque[k];
+  const std::size_t n = particles.size();
+  Vec3* velocity = particles.velocity.data();
+  Vec3* angular_velocity = particles.angular_velocity.data();
+  const Vec3* force = particles.force.data();
+  const Vec3* torque = particles.torque.data();
+  const double* mass = particles.mass.data();
+  const double* inertia = particles.inertia.data();
+#pragma omp parallel for num_threads(threads_) schedule(static) if (n >= min_particles_per_parallel_loop)
+  for (std::size_t k = 0; k < n; ++k) {
+    velocity[k] += (half / mass[k]) * force[k];
+    angular_velocity[k] += (half / inertia[k]) * torque[k];
   }
 }
 
 void VelocityVerlet::drift(ParticleSystem& particles, LeesEdwardsBox& box) const {
-  for (std::size_t k = 0; k < particles.size(); ++k) particles.position[k] += dt_ * particles.velocity[k];
-  // The positions are now at t + dt, so the images are wrapped with Delta(t + dt).
+  const std::size_t n = particles.size();
+  Vec3* position = particles.position.data();
+  const Vec3* velocity = particles.velocity.data();
+#pragma omp parallel for num_threads(threads_) schedule(static) if (n >= min_particles_per_parallel_loop)
+  for (std::size_t k = 0; k < n; ++k) position[k] += dt_ * velocity[k];
   box.advance(dt_);
-  for (std::size_t k = 0; k < particles.size(); ++k) box.wrap(particles.position[k], particles.velocity[k]);
 }
 
 }  // namespace thicket::physics

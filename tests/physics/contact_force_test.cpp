@@ -49,7 +49,7 @@ CollisionResult collide(double v1, double v2, double damping, double dt) {
   }
   result.duration = static_cast<double>(touching_steps) * dt;
   result.momentum_after = total_momentum(module.particles());
-  const auto& v = module.particles().velocity;
+  const std::vector<Vec3> v = module.particles().velocity;
   result.relative_speed_after = v[1].x() - v[0].x();
   return result;
 }
@@ -97,9 +97,12 @@ TEST(ContactForce, NewtonsThirdLawHoldsExactlyAlsoForUnequalSpheresThroughTheIma
       ParticleSeed{1, 1.4, Vec3(2.0 + 0.35 + 1.7, 9.2, 3.1), Vec3(-0.1, 0.4, 0.0), Vec3::Zero()}};
   ParticleSystem particles = make_particles(seeds, 1.0);
   const LeesEdwardsBox box(Vec3(10, 10, 10), 1.0, 1.7);
-  const std::vector<NeighbourPair> pairs{{0, 1}};
+  // The neighbour list finds the pair through the image below (image[1] = -1).
+  NeighbourList list(0.0, 0.3);
+  list.build(particles.position, particles.radius, box);
+  ASSERT_EQ(list.pairs().size(), 1u);
   ContactForce contact({stiffness, 30.0});
-  contact.add_forces(ForceContext{box, pairs, 1e-4}, particles);
+  contact.add_forces(ForceContext{box, list.pairs(), 1e-4}, particles);
   ASSERT_EQ(contact.contacts().size(), 1u);
   EXPECT_EQ(contact.contacts()[0].separation.image[1], -1);
   EXPECT_GT(particles.force[0].norm(), 0.0);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <iostream>
 #include <yaml-cpp/yaml.h>
 
 #include "test_systems.hpp"
@@ -118,19 +119,30 @@ TEST(ContactHistory, SpringFollowsTheIdsThroughAChangedListAndParticleOrder) {
   const LeesEdwardsBox box(Vec3::Constant(10.0), 0.0);
   ContactForce term(with_friction(10.0));
   const Vec3 increment = -(2.0 / 7.0) * 1e4 * dt * Vec3(0, 0.2, 0.1);  // F_t on id 7 per step
+  // Each list is a new generation, and the term releases its springs (keys them by ids)
+  // before the list changes, as the module has it do before every rebuild.
+  std::vector<NeighbourPair> listed;
+  std::int64_t generation = 0;
   const auto evaluate = [&](const std::vector<NeighbourPair>& pairs) {
+    if (!listed.empty()) term.release_pairs(ForceContext{box, listed, dt}, particles);
+    listed = pairs;
     particles.clear_forces();
-    term.add_forces(ForceContext{box, pairs, dt}, particles);
+    ForceContext context{box, listed, dt};
+    context.pair_generation = ++generation;
+    term.add_forces(context, particles);
   };
   evaluate({{0, 1}});
   evaluate({{1, 2}, {0, 2}, {0, 1}});
   ASSERT_EQ(term.contacts().size(), 1u);
   EXPECT_LT((term.contacts()[0].tangential_force - 2.0 * increment).norm(), 1e-13);
-  ASSERT_EQ(term.tangential_springs().size(), 1u);
-  EXPECT_EQ(term.tangential_springs()[0].id_i, 3u);
-  EXPECT_EQ(term.tangential_springs()[0].id_j, 7u);
+  const std::vector<TangentialSpring> springs = term.tangential_springs(particles);
+  ASSERT_EQ(springs.size(), 1u);
+  EXPECT_EQ(springs[0].id_i, 3u);
+  EXPECT_EQ(springs[0].id_j, 7u);
 
-  // Reorder: id 3 first, then 5, then 7.
+  // Reorder: id 3 first, then 5, then 7 (the springs are released with the old order first).
+  term.release_pairs(ForceContext{box, listed, dt}, particles);
+  listed.clear();
   ParticleSystem reordered = make_particles(std::vector<ParticleSeed>{seeds[1], seeds[2], seeds[0]}, 1.0);
   particles = reordered;
   evaluate({{0, 2}, {1, 2}});
@@ -168,8 +180,11 @@ std::unique_ptr<DemModule> frictional_suspension(double skin) {
 }
 
 TEST(ContactHistory, TrajectoryDoesNotDependOnWhenTheNeighbourListIsRebuilt) {
-  // Two skins rebuild the list at different steps, but the contacts come in the same (i, j)
-  // order either way, so the runs agree bit for bit, unless a rebuild loses a spring.
+  // Two skins rebuild the list (and wrap the positions into the box) at different steps. The
+  // contacts come in the same (i, j) order either way, so the runs differ only by the rounding
+  // of the wrap and of the image shifts (~1e-16 relative), grown by the dynamics over 500
+  // steps, unless a rebuild loses a spring: one lost spring changes a spin by a whole
+  // k_t |s| a dt / I, ~1e-4 of the spins here.
   auto wide = frictional_suspension(0.3);
   auto narrow = frictional_suspension(0.05);
   std::size_t sticking_seen = 0;
@@ -182,13 +197,23 @@ TEST(ContactHistory, TrajectoryDoesNotDependOnWhenTheNeighbourListIsRebuilt) {
   }
   EXPECT_GT(sticking_seen, 20u);
   EXPECT_GT(narrow->neighbour_list()->builds(), wide->neighbour_list()->builds() + 20);
-  const ParticleSystem& a = wide->particles();
-  const ParticleSystem& b = narrow->particles();
+  const ParticleSystem a = wide->wrapped_particles();
+  const ParticleSystem b = narrow->wrapped_particles();
+  double position = 0.0;
+  double velocity = 0.0;
+  double spin = 0.0;
+  double largest_spin = 0.0;
   for (std::size_t k = 0; k < a.size(); ++k) {
-    ASSERT_EQ(a.position[k], b.position[k]) << "particle " << k;
-    ASSERT_EQ(a.velocity[k], b.velocity[k]) << "particle " << k;
-    ASSERT_EQ(a.angular_velocity[k], b.angular_velocity[k]) << "particle " << k;
+    position = std::max(position, (a.position[k] - b.position[k]).norm());
+    velocity = std::max(velocity, (a.velocity[k] - b.velocity[k]).norm());
+    spin = std::max(spin, (a.angular_velocity[k] - b.angular_velocity[k]).norm());
+    largest_spin = std::max(largest_spin, a.angular_velocity[k].norm());
   }
+  std::cerr << "differences: position " << position << ", velocity " << velocity << ", spin " << spin
+            << " (largest spin " << largest_spin << ")\n";
+  EXPECT_LT(position, 1e-10);
+  EXPECT_LT(velocity, 1e-10);
+  EXPECT_LT(spin, 1e-10 * largest_spin);
 }
 
 // Two heavy spheres (rho = 1e4) stacked along y with overlap 0.01, drifting down at -1 with
@@ -313,7 +338,7 @@ TEST_F(FrictionScene, RestartFromFinalContinuesTheSprings) {
   EXPECT_GT((a.tangential - before.tangential).norm(), 0.1 * before.tangential.norm());  // it moved on
   EXPECT_LT((a.tangential - b.tangential).norm(), 1e-10 * a.tangential.norm());
   for (std::size_t k = 0; k < 2; ++k) {
-    EXPECT_LT((first->particles().position[k] - second->particles().position[k]).norm(), 1e-12);
+    EXPECT_LT((first->wrapped_particles().position[k] - second->wrapped_particles().position[k]).norm(), 1e-12);
   }
 
   // A frictionless scene started from the same file ignores the springs.

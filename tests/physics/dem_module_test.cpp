@@ -71,10 +71,11 @@ TEST(DemModule, PeculiarMomentumIsConservedUnderShearAcrossTheBoundaries) {
   const Vec3 initial = peculiar_momentum(*module);
   int crossings = 0;
   for (int block = 0; block < 30; ++block) {
-    const std::vector<Vec3> before = module->particles().position;
+    const std::vector<Vec3> before = module->wrapped_particles().position;
     module->advance(100);
+    const std::vector<Vec3> after = module->wrapped_particles().position;
     for (std::size_t k = 0; k < before.size(); ++k) {
-      crossings += std::abs(module->particles().position[k].y() - before[k].y()) > 0.5 * module->box().size().y();
+      crossings += std::abs(after[k].y() - before[k].y()) > 0.5 * module->box().size().y();
     }
     EXPECT_LT((peculiar_momentum(*module) - initial).norm(), 1e-10) << "after step " << module->clock().step;
   }

@@ -145,11 +145,13 @@ TEST_F(DemScene, RestartContinuesFromTheFinalState) {
   }
   auto second = make_dem_module(scene(run + "particles: {from: " + path + "}\nforces: {contact: {}, drag: {}}\n"));
   ASSERT_EQ(second->particle_count(), first->particle_count());
+  const ParticleSystem restarted = second->wrapped_particles();
+  const ParticleSystem original = first->wrapped_particles();
   for (std::size_t k = 0; k < first->particle_count(); ++k) {
-    EXPECT_EQ(second->particles().id[k], first->particles().id[k]);
-    EXPECT_EQ(second->particles().position[k], first->particles().position[k]);
-    EXPECT_EQ(second->particles().velocity[k], first->particles().velocity[k]);
-    EXPECT_EQ(second->particles().radius[k], first->particles().radius[k]);
+    EXPECT_EQ(restarted.id[k], original.id[k]);
+    EXPECT_EQ(restarted.position[k], original.position[k]);
+    EXPECT_EQ(restarted.velocity[k], original.velocity[k]);
+    EXPECT_EQ(restarted.radius[k], original.radius[k]);
   }
   EXPECT_EQ(second->box().offset(), first->box().offset());
   EXPECT_EQ(second->box().size(), first->box().size());

@@ -55,7 +55,7 @@ struct TwoSpheres {
     const Vec3 relative = on_i - on_j;
     return relative - relative.dot(normal) * normal;
   }
-  const Contact& evaluate(ContactForce& term) {
+  Contact evaluate(ContactForce& term) {
     particles.clear_forces();
     term.add_forces(ForceContext{box, pairs, dt}, particles);
     EXPECT_EQ(term.contacts().size(), 1u);
@@ -87,7 +87,7 @@ TEST(Friction, StickingSpringIsKtTimesTheIntegratedSlip) {
   ContactForce term(frictional(10.0));
   const int evaluations = 20;
   for (int k = 0; k < evaluations; ++k) (void)pair.evaluate(term);
-  const Contact& contact = term.contacts().front();
+  const Contact contact = term.contacts().front();
   EXPECT_EQ(contact.state, ContactState::sticking);
   const Vec3 expected = -tangential_stiffness * evaluations * dt * slip;
   EXPECT_LT((contact.tangential_force - expected).norm(), 1e-12 * expected.norm());
@@ -134,15 +134,15 @@ TEST(Friction, SlidingContactSitsOnTheCoulombCap) {
   const double mu = 0.2;
   ContactForce term(frictional(mu));
   for (int k = 0; k < 50; ++k) (void)pair.evaluate(term);
-  const Contact& contact = term.contacts().front();
+  const Contact contact = term.contacts().front();
   ASSERT_EQ(contact.state, ContactState::sliding);
   EXPECT_NEAR(contact.normal_force, stiffness * 0.01, 1e-10);
   EXPECT_NEAR(contact.tangential_force.norm(), mu * contact.normal_force, 1e-14 * mu * contact.normal_force);
   EXPECT_LT((contact.tangential_force.normalized() + slip.normalized()).norm(), 1e-12);
   EXPECT_LT((contact.tangential_stretch + contact.tangential_force / tangential_stiffness).norm(),
             1e-15 * contact.tangential_stretch.norm());
-  EXPECT_EQ(term.tangential_springs().size(), 1u);
-  EXPECT_EQ(term.tangential_springs()[0].stretch, contact.tangential_stretch);
+  EXPECT_EQ(term.tangential_springs(pair.particles).size(), 1u);
+  EXPECT_EQ(term.tangential_springs(pair.particles)[0].stretch, contact.tangential_stretch);
 }
 
 TEST(Friction, RigidlyRotatedStickingContactKeepsItsForce) {
@@ -175,7 +175,7 @@ TEST(Friction, RigidlyRotatedStickingContactKeepsItsForce) {
       EXPECT_LT(pair.slip().norm(), 1e-14);  // rounding of velocities ~ rate * 0.5 = 5
       (void)pair.evaluate(term);
     }
-    const Contact& contact = term.contacts().front();
+    const Contact contact = term.contacts().front();
     EXPECT_EQ(contact.state, ContactState::sticking);
     EXPECT_NEAR(contact.tangential_force.norm(), initial_force.norm(), 1e-12 * initial_force.norm());
     return std::pair{initial_force, contact.tangential_force};
@@ -203,7 +203,7 @@ TEST(Friction, CriticalLoadSwitchesFrictionOnExactlyAboveTheThreshold) {
     EXPECT_EQ(contact.tangential_force, Vec3::Zero());
     EXPECT_EQ(contact.tangential_stretch, Vec3::Zero());
     EXPECT_EQ(pair.particles.torque[0], Vec3::Zero());
-    EXPECT_TRUE(term.tangential_springs().empty());
+    EXPECT_TRUE(term.tangential_springs(pair.particles).empty());
   };
   const auto above = [&] {
     pair.place(Vec3::UnitX(), 0.01 * (1.0 + 1e-6));
@@ -230,7 +230,7 @@ TEST(Friction, CapIsMuTimesTheLoadOrTheLoadAboveTheCriticalOne) {
     set_motion(pair);
     ContactForce term(frictional(0.5, 100.0, cap));
     for (int k = 0; k < 100; ++k) (void)pair.evaluate(term);
-    const Contact& contact = term.contacts().front();
+    const Contact contact = term.contacts().front();
     EXPECT_EQ(contact.state, ContactState::sliding);
     EXPECT_NEAR(contact.normal_force, 300.0, 1e-9);
     return std::pair{contact.tangential_force.norm(), contact.normal_force};
@@ -248,7 +248,7 @@ TEST(Friction, TorquesHaveTheSpecsSignAndMagnitudeAndOpposeTheSlip) {
     const Vec3 slip = pair.slip();
     ContactForce term(frictional(1.0));
     for (int k = 0; k < 3; ++k) (void)pair.evaluate(term);
-    const Contact& contact = term.contacts().front();
+    const Contact contact = term.contacts().front();
     ASSERT_EQ(contact.state, ContactState::sticking);
     const Vec3 f_t = contact.tangential_force;
     const Vec3 n = pair.n();
@@ -291,11 +291,14 @@ TEST(Friction, NewtonsThirdLawHoldsExactlyForTheTangentialForceThroughTheImage) 
       ParticleSeed{1, 1.4, Vec3(2.0 + 0.35 + 1.7, 9.2, 3.1), Vec3(-0.1, 0.4, 0.0), Vec3(0.2, 0.3, -0.5)}};
   ParticleSystem particles = make_particles(seeds, 1.0);
   const LeesEdwardsBox box(Vec3(10, 10, 10), 1.0, 1.7);
-  const std::vector<NeighbourPair> pairs{{0, 1}};
+  // The neighbour list finds the pair through the image below (image[1] = -1).
+  NeighbourList list(0.0, 0.3);
+  list.build(particles.position, particles.radius, box);
+  ASSERT_EQ(list.pairs().size(), 1u);
   ContactForce term(frictional(0.5));
   for (int k = 0; k < 3; ++k) {
     particles.clear_forces();
-    term.add_forces(ForceContext{box, pairs, dt}, particles);
+    term.add_forces(ForceContext{box, list.pairs(), dt}, particles);
   }
   ASSERT_EQ(term.contacts().size(), 1u);
   EXPECT_EQ(term.contacts()[0].separation.image[1], -1);
@@ -330,7 +333,7 @@ TEST(Friction, FrictionlessContactsKeepNoHistoryAndExertNoTorque) {
     EXPECT_EQ(contact.tangential_force, Vec3::Zero());
     EXPECT_EQ(pair.particles.torque[0], Vec3::Zero());
     EXPECT_EQ(pair.particles.torque[1], Vec3::Zero());
-    EXPECT_TRUE(term.tangential_springs().empty());
+    EXPECT_TRUE(term.tangential_springs(pair.particles).empty());
   }
   // The force is the normal spring alone.
   const Vec3 normal = -stiffness * pair.overlap() * pair.n();

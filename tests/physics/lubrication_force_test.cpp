@@ -36,7 +36,10 @@ PairResult evaluate(const LubricationForce& prototype, const std::vector<Particl
   double largest = 0.0;
   for (const double a : particles.radius) largest = std::max(largest, a);
   LubricationForce term(prototype.parameters(), largest);
-  const std::vector<NeighbourPair> pairs{{0, 1}};
+  // The pair with its periodic image, as the neighbour list finds it.
+  std::vector<NeighbourPair> pairs{{0, 1}};
+  const MinimumImage separation = box.minimum_image(particles.position[0], particles.position[1]);
+  for (std::size_t c = 0; c < 3; ++c) pairs[0].image[c] = static_cast<std::int8_t>(separation.image[c]);
   term.add_forces(ForceContext{box, pairs, 1e-5}, particles);
   return {particles.force[0], particles.force[1], particles.torque[0], particles.torque[1]};
 }

@@ -87,19 +87,39 @@ TEST(NeighbourList, RefusesABoxSmallerThanTwiceTheCutoff) {
   EXPECT_THROW(list.build(cloud.positions, cloud.radii, box), std::invalid_argument);
 }
 
-TEST(NeighbourList, AsksForARebuildWhenDisplacementsPlusImageMotionReachTheSkin) {
+TEST(NeighbourList, ListsEachPairWithTheImageThatGivesItsMinimumImageSeparation) {
+  const LeesEdwardsBox box(Vec3(12, 10, 9), 1.0, 3.7);
+  const Cloud cloud = random_cloud(300, box.size(), 4);
+  NeighbourList list(0.05, 0.3);
+  list.build(cloud.positions, cloud.radii, box);
+  const PairFrame frame = list.frame(box);
+  for (const NeighbourPair& pair : list.pairs()) {
+    const Vec3 through_frame = cloud.positions[pair.j] - cloud.positions[pair.i] + frame.shift(pair.image);
+    const MinimumImage expected = box.minimum_image(cloud.positions[pair.i], cloud.positions[pair.j]);
+    // The same sum in another order: equal to the rounding of adding a box length (~12 ulp(1)).
+    EXPECT_LT((through_frame - expected.branch).norm(), 1e-14);
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(pair.image[static_cast<std::size_t>(c)], expected.image[static_cast<std::size_t>(c)]);
+  }
+}
+
+TEST(NeighbourList, CountsOnlyTheMotionRelativeToTheFlowAndTheShearOfTheCutoff) {
+  // Rule: rebuild when 2 max|C_i| + gdot t cutoff >= skin, C_i the displacement relative to
+  // the flow. Here gdot = 1, skin 0.4, cutoff = 2 a_max + skin = 1.8.
   LeesEdwardsBox box(Vec3(10, 10, 10), 1.0);
   const Cloud cloud = random_cloud(50, box.size(), 2);
   NeighbourList list(0.0, 0.4);
   list.build(cloud.positions, cloud.radii, box);
   EXPECT_FALSE(list.needs_rebuild(box));
   std::vector<Vec3> velocities(cloud.positions.size(), Vec3::Zero());
-  velocities[7] = Vec3(0.0, 0.1, 0.0);
-  list.add_displacements(velocities, 1.0);  // 2 * 0.1 < 0.4
+  // Every particle moves with the flow (affine transport, 0 to 10 per unit time: no count),
+  // and particle 7 also at 0.1 across it.
+  for (std::size_t k = 0; k < velocities.size(); ++k) velocities[k] = Vec3(cloud.positions[k].y(), 0.0, 0.0);
+  velocities[7].y() = 0.1;
+  list.add_displacements(cloud.positions, velocities, 1.0, 1.0);  // 2 * 0.1 < 0.4
   EXPECT_FALSE(list.needs_rebuild(box));
-  box.advance(0.01);  // images move by gdot Ly dt = 0.1: 0.2 + 0.1 < 0.4
+  box.advance(0.1);  // 0.2 + 0.1 * 1.8 = 0.38 < 0.4
   EXPECT_FALSE(list.needs_rebuild(box));
-  box.advance(0.011);  // 0.2 + 0.21 >= 0.4
+  box.advance(0.012);  // 0.2 + 0.112 * 1.8 = 0.4016 >= 0.4
   EXPECT_TRUE(list.needs_rebuild(box));
 }
 

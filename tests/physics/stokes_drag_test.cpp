@@ -39,8 +39,9 @@ TEST(StokesDrag, LoneSphereRelaxesToTheFlowWithTheStokesTime) {
   for (int sample = 1; sample <= 30; ++sample) {
     module.advance(100);
     const double t = module.clock().time;
-    const Vec3& v = module.particles().velocity[0];
-    const Vec3& omega = module.particles().angular_velocity[0];
+    const ParticleSystem state = module.particles();
+    const Vec3& v = state.velocity[0];
+    const Vec3& omega = state.angular_velocity[0];
     EXPECT_NEAR((u - v.x()) / u, std::exp(-t / tau), 2e-3 * tau_spin / tau) << "t = " << t;
     EXPECT_NEAR((omega.z() - omega_inf) / (1.0 - omega_inf), std::exp(-t / tau_spin), 2e-3) << "t = " << t;
     EXPECT_EQ(v.y(), 0.0);

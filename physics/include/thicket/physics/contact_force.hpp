@@ -31,7 +31,9 @@ struct ContactParameters {
 struct Contact {
   std::uint32_t i = 0;  // i < j
   std::uint32_t j = 0;
-  MinimumImage separation;           // r_ij = x_j - x_i and its image
+  // r_ij = x_j - x_i + shift and the image of j the neighbour list holds the pair through
+  // (relative to the positions as they move since the list's build, not wrapped since).
+  MinimumImage separation;
   double overlap = 0.0;              // delta = -h > 0
   double normal_force = 0.0;         // -(F^C_i . n): positive when repulsive
   Vec3 tangential_force = Vec3::Zero();    // F^C_t on i (zero when frictionless)
@@ -65,27 +67,46 @@ class ContactForce final : public ForceTerm {
                   StressParts& stress) const override;
   void describe_contacts(std::vector<ContactRecord>& contacts) const override;
   void check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const override;
-  [[nodiscard]] std::span<const TangentialSpring> tangential_springs() const override { return history_.springs(); }
+  void release_pairs(const ForceContext& context, const ParticleSystem& particles) override;
+  [[nodiscard]] std::vector<TangentialSpring> tangential_springs(const ParticleSystem& particles) const override;
 
   // Continues the springs of an earlier run (read from its /final/contacts); a pair not in
   // contact at the next evaluation drops its spring. Ignored when frictionless.
   void restore_springs(std::span<const TangentialSpring> springs);
 
   [[nodiscard]] const ContactParameters& parameters() const { return parameters_; }
-  [[nodiscard]] const std::vector<Contact>& contacts() const { return contacts_; }
+  // The contacts of the last add_forces in pair order.
+  [[nodiscard]] std::vector<Contact> contacts() const;
   [[nodiscard]] bool frictional() const { return parameters_.friction > 0.0; }
 
  private:
-  // Steps (1)-(4) of the tangential spring for one contact, adding its torques.
-  void apply_friction(const ForceContext& context, ParticleSystem& particles, const Vec3& n, const Vec3& v_ij,
-                      Contact& contact);
+  // The contacts of pairs [begin, end), adding forces and torques into `force` and `torque`
+  // (one thread's share).
+  void add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin, std::size_t end,
+                 Vec3* force, Vec3* torque, std::vector<Contact>& contacts);
+  // Steps (1)-(4) of the tangential spring of the contact in slot `slot`, adding its torques.
+  void apply_friction(const ForceContext& context, const ParticleSystem& particles, std::size_t slot,
+                      const Vec3& n, const Vec3& v_ij, Vec3* torque, Contact& contact);
+  // Makes the per-pair springs match context.pairs: after a rebuild (or a restore) they are
+  // found again, by particle ids, in the springs release_pairs (or restore_springs) kept.
+  void attach_springs(const ForceContext& context, const ParticleSystem& particles);
 
   ContactParameters parameters_;
   double tangential_stiffness_;  // k_t
-  std::vector<Contact> contacts_;
-  ContactHistory history_;
-  // The contact with the largest overlap relative to its smaller diameter, for the guard.
-  std::optional<std::size_t> deepest_;
+  // The contacts found by each thread at the last add_forces; thread order is pair order.
+  std::vector<std::vector<Contact>> contacts_;
+  // Per thread, the contact with the largest overlap relative to its smaller diameter, for the
+  // guard (an index into that thread's contacts), and that fraction.
+  std::vector<std::optional<std::size_t>> deepest_;
+  // The tangential springs, one slot per listed pair (frictional terms only): the stretch and
+  // whether it is nonzero, so that a pair that stops touching is reset only once.
+  std::vector<Vec3> stretch_;
+  std::vector<std::uint8_t> spring_held_;
+  std::span<const NeighbourPair> slot_pairs_;  // the pairs the slots belong to
+  std::int64_t slot_generation_ = -1;
+  // The springs keyed by ids while no pair list holds them (restored, or released for a rebuild).
+  ContactHistory detached_;
+  bool springs_detached_ = false;
 };
 
 }  // namespace thicket::physics

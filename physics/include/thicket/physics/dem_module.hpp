@@ -11,6 +11,7 @@
 #include "thicket/physics/force_term.hpp"
 #include "thicket/physics/lees_edwards_box.hpp"
 #include "thicket/physics/neighbour_list.hpp"
+#include "thicket/physics/pair_force_buffers.hpp"
 #include "thicket/physics/particle_system.hpp"
 #include "thicket/physics/velocity_verlet.hpp"
 
@@ -22,6 +23,9 @@ struct DemOptions {
   // Verlet-list skin in units of the smallest diameter (0.3 d_s: a rebuild every few
   // hundred steps at the reference scene's rates, few extra pairs).
   double neighbour_skin = 0.3;
+  // Threads of the pair loops and the per-particle updates (OpenMP). Results are bitwise the
+  // same for the same count, and agree to round-off between counts.
+  int threads = 1;
   BlowUpBounds bounds;
   // Facts about how the scene was turned into this module (time step choice, packing ...).
   std::vector<std::pair<std::string, std::string>> facts;
@@ -47,7 +51,12 @@ class DemModule final : public PhysicsModule {
   void write_state(Sink& group) const override;
   [[nodiscard]] std::vector<std::pair<std::string, std::string>> facts() const override;
 
+  // The integrated state. Its positions move continuously between neighbour-list builds and
+  // are wrapped into the box only at a build (NeighbourList, PairFrame), so they may lie
+  // outside the box; wrapped_particles() has them inside, as observers see them.
   [[nodiscard]] const ParticleSystem& particles() const { return particles_; }
+  // A copy of the state with the positions (and velocities) wrapped into the box.
+  [[nodiscard]] ParticleSystem wrapped_particles() const;
   [[nodiscard]] const LeesEdwardsBox& box() const { return box_; }
   [[nodiscard]] const NeighbourList* neighbour_list() const { return neighbours_ ? &*neighbours_ : nullptr; }
   // eta_f of the suspending fluid if a term models one, nullopt for a dry scene.
@@ -55,6 +64,8 @@ class DemModule final : public PhysicsModule {
 
  private:
   void step();
+  void rebuild_neighbours();
+  void wrap_into_box(ParticleSystem& particles) const;
   void evaluate_forces(bool advance_history = true);
   void check_state() const;
   [[nodiscard]] ForceContext force_context() const;
@@ -63,6 +74,7 @@ class DemModule final : public PhysicsModule {
   LeesEdwardsBox box_;
   std::vector<std::unique_ptr<ForceTerm>> terms_;
   std::optional<NeighbourList> neighbours_;
+  PairForceBuffers buffers_;
   std::optional<double> fluid_viscosity_;
   VelocityVerlet integrator_;
   DemOptions options_;
@@ -71,6 +83,8 @@ class DemModule final : public PhysicsModule {
   // What the last snapshot() handed out.
   SnapshotView view_;
   std::vector<ContactRecord> contact_records_;
+  std::vector<Vec3> wrapped_positions_;
+  std::vector<Vec3> wrapped_velocities_;
   StressParts stress_;
 };
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -13,6 +14,8 @@
 
 namespace thicket::physics {
 
+class PairForceBuffers;
+
 // What a force term sees when it evaluates: the box (offset at the current time) and, when
 // any pair term is present, the neighbour pairs (empty otherwise).
 struct ForceContext {
@@ -24,6 +27,16 @@ struct ForceContext {
   // advanced by a step (as LAMMPS does at setup), so a restarted run continues its springs
   // exactly instead of adding one step of slip.
   bool advance_history = true;
+  // What the pairs' images refer to (the neighbour list's frame); unset: the positions are
+  // wrapped into the box at its current offset (a hand-made pair list).
+  std::optional<PairFrame> frame;
+  // Counts the neighbour-list builds: per-pair state indexed like `pairs` is valid only for
+  // the generation it was made in.
+  std::int64_t pair_generation = 0;
+  // The per-thread force accumulators of a pair loop on several threads; null: one thread.
+  PairForceBuffers* buffers = nullptr;
+
+  [[nodiscard]] PairFrame pair_frame() const { return frame ? *frame : PairFrame::wrapped(box); }
 };
 
 // One interaction of the model (contact, drag, lubrication), built only when the scene
@@ -45,6 +58,14 @@ class ForceTerm {
   // Adds the term's part of the stress for the state of the last add_forces; changes nothing.
   virtual void add_stress(const ForceContext& context, const ParticleSystem& particles,
                           StressParts& stress) const = 0;
+  // The neighbour list is about to be rebuilt (and the particles reordered): a term with
+  // per-pair state indexed like context.pairs keys it by particle ids now, and finds it again
+  // for the new pairs at its next add_forces. `context` and `particles` are as of the last
+  // add_forces.
+  virtual void release_pairs(const ForceContext& context, const ParticleSystem& particles) {
+    (void)context;
+    (void)particles;
+  }
   // Appends the contact records of the last add_forces (the term that owns contacts); changes nothing.
   virtual void describe_contacts(std::vector<ContactRecord>& contacts) const { (void)contacts; }
   // Adds this term's share to the records the terms appended (e.g. the lubrication part of the
@@ -56,8 +77,11 @@ class ForceTerm {
   // isolated-particle stresslet and the solvent) once, from the module (fluid_stress.hpp).
   [[nodiscard]] virtual std::optional<double> suspending_fluid_viscosity() const { return std::nullopt; }
   // The per-pair memory a restarted run needs (the contact term's tangential springs), as of
-  // the last add_forces; empty for a term without memory.
-  [[nodiscard]] virtual std::span<const TangentialSpring> tangential_springs() const { return {}; }
+  // the last add_forces, sorted by id pair; empty for a term without memory.
+  [[nodiscard]] virtual std::vector<TangentialSpring> tangential_springs(const ParticleSystem& particles) const {
+    (void)particles;
+    return {};
+  }
   // Throws SimulationError if the last add_forces left something beyond its bound.
   virtual void check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const {
     (void)guard;

@@ -22,7 +22,7 @@ struct LubricationParameters {
 struct LubricatedPair {
   std::uint32_t i = 0;  // i < j
   std::uint32_t j = 0;
-  Vec3 branch = Vec3::Zero();      // r_ij = x_j - x_i through the Lees-Edwards minimum image
+  Vec3 branch = Vec3::Zero();      // r_ij = x_j - x_i through the pair's Lees-Edwards image
   Vec3 force_on_i = Vec3::Zero();  // F^L_i; the force on j is exactly -F^L_i
   bool touching = false;           // |r| < a_i + a_j, decided exactly as ContactForce decides it
 };
@@ -51,12 +51,17 @@ class LubricationForce final : public ForceTerm {
   void annotate_contacts(std::vector<ContactRecord>& contacts) const override;
 
   [[nodiscard]] const LubricationParameters& parameters() const { return parameters_; }
-  [[nodiscard]] const std::vector<LubricatedPair>& pairs() const { return pairs_; }
+  // The pairs within reach at the last add_forces, in pair order.
+  [[nodiscard]] std::vector<LubricatedPair> pairs() const;
 
  private:
+  // Pairs [begin, end): one thread's share, adding into `force` and `torque`.
+  void add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin, std::size_t end,
+                 Vec3* force, Vec3* torque, std::vector<LubricatedPair>& lubricated) const;
+
   LubricationParameters parameters_;
   double reach_;
-  std::vector<LubricatedPair> pairs_;
+  std::vector<std::vector<LubricatedPair>> pairs_;  // per thread; thread order is pair order
 };
 
 }  // namespace thicket::physics

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -8,35 +9,69 @@
 
 namespace thicket::physics {
 
-// A candidate pair, i < j (indices into the particle arrays).
+// A candidate pair, i < j (indices into the particle arrays), and the periodic image of j it
+// was listed through: r_ij = x_j - x_i + PairFrame::shift(image).
 struct NeighbourPair {
   std::uint32_t i = 0;
   std::uint32_t j = 0;
+  std::array<std::int8_t, 3> image{0, 0, 0};
+};
+
+// How a listed pair's image becomes a displacement at the current time. Between two builds the
+// positions move continuously (they are wrapped into the box only at a build), so the image of
+// j a pair was listed through stays the right one until the next build, and nothing is
+// rounded or wrapped per pair and step. The image one layer above (image[1] = +1) is shifted
+// by `layer_shift` in x: Delta at the build plus the shift travelled since, not reduced mod Lx,
+// so that it moves continuously with the positions.
+struct PairFrame {
+  Vec3 size = Vec3::Ones();
+  double layer_shift = 0.0;
+  double layer_velocity = 0.0;  // gdot Ly: the image above moves by this in x
+
+  // For positions wrapped into the box at its current offset (no build in between).
+  [[nodiscard]] static PairFrame wrapped(const LeesEdwardsBox& box) {
+    return {box.size(), box.offset(), box.image_velocity().x()};
+  }
+  [[nodiscard]] Vec3 shift(const std::array<std::int8_t, 3>& image) const {
+    return {image[0] * size.x() + image[1] * layer_shift, image[1] * size.y(), image[2] * size.z()};
+  }
+  // v_j(image) - v_j: the image's extra velocity, along x only.
+  [[nodiscard]] double velocity_x(const std::array<std::int8_t, 3>& image) const {
+    return image[1] * layer_velocity;
+  }
 };
 
 // A Verlet list with a skin over a Lees-Edwards box (Allen & Tildesley, "Computer Simulation
-// of Liquids", ch. 5), built in O(N) from a CellGrid. It holds every pair whose minimum-image
-// centre distance is below a_i + a_j + reach + skin, so between rebuilds every pair within
-// a_i + a_j + reach is listed as long as no pair separation has changed by more than the skin.
+// of Liquids", ch. 5), built in O(N) from a CellGrid from positions wrapped into the box. It
+// holds every pair whose minimum-image centre distance is below a_i + a_j + reach + skin, with
+// the image, so between rebuilds every pair within a_i + a_j + reach is listed as long as no
+// pair separation has changed by more than the skin.
 //
-// Rebuild rule: with D_i = sum over steps of v_i dt (lab-frame velocities, accumulated across
-// boundary crossings), a listed separation changes by at most |D_i| + |D_j| + |dDelta|, dDelta
-// being how far the images moved since the build. (Unfolding the Lees-Edwards lattice, a
-// particle in image layer n has lab velocity V - n gdot Ly x_hat, and for a pair closer than
-// Ly/2 the layer indices differ by at most one, hence one |dDelta|.) So the list is rebuilt
-// when 2 max_i |D_i| + |dDelta| reaches the skin. The displacements include the affine motion:
-// conservative, and simple to prove.
+// Rebuild rule. Write v_i = gdot y_i x_hat + c_i (c_i: velocity relative to the imposed flow at
+// the particle's current, unwrapped position). With positions moved as x += v dt, a listed
+// separation r = x_j - x_i + shift changes in one step by
+//   dt (c_j - c_i) + gdot dt (y_j - y_i + image_y Ly) x_hat = dt (c_j - c_i) + gdot dt r_y x_hat
+// (the image above moves by gdot Ly, which is exactly the layer term). Summing the steps,
+// |r(t) - r(build)| <= |C_i| + |C_j| + gdot t_b max|r_y|, with C_i = sum dt c_i and t_b the
+// time since the build; while the change is below the skin, |r_y| < the list cutoff. So the
+// list is rebuilt when 2 max_i |C_i| + gdot t_b cutoff reaches the skin. Only the motion
+// relative to the flow counts: affine transport at the top of a tall box costs no rebuilds.
 class NeighbourList {
  public:
   // `reach`: the largest surface gap at which a pair term acts (0 for contacts only).
   NeighbourList(double reach, double skin);
 
-  // Lists the pairs anew. Throws std::invalid_argument if the box is too small for the
-  // minimum-image convention at this cutoff (2 (2 a_max + reach + skin) > min L).
+  // Lists the pairs anew from positions inside the box. Throws std::invalid_argument if the
+  // box is too small for the minimum-image convention at this cutoff
+  // (2 (2 a_max + reach + skin) > min L).
   void build(std::span<const Vec3> positions, std::span<const double> radii, const LeesEdwardsBox& box);
-  // Adds one step's displacements (velocity * dt) to the running totals since the last build.
-  void add_displacements(std::span<const Vec3> velocities, double dt);
+  // Adds one step's displacement relative to the flow, dt (v_k - gdot y_k x_hat), to the
+  // running totals since the last build; `positions` are those before the step's drift.
+  void add_displacements(std::span<const Vec3> positions, std::span<const Vec3> velocities, double shear_rate,
+                         double dt);
   [[nodiscard]] bool needs_rebuild(const LeesEdwardsBox& box) const;
+  // The frame the listed images refer to, at the box's current shift.
+  [[nodiscard]] PairFrame frame(const LeesEdwardsBox& box) const;
 
   [[nodiscard]] std::span<const NeighbourPair> pairs() const { return pairs_; }
   [[nodiscard]] double reach() const { return reach_; }
@@ -46,9 +81,11 @@ class NeighbourList {
  private:
   double reach_;
   double skin_;
+  double cutoff_ = 0.0;  // 2 a_max + reach + skin at the last build
   std::vector<NeighbourPair> pairs_;
   std::vector<Vec3> displacement_;
   double max_displacement_ = 0.0;
+  double offset_at_build_ = 0.0;
   double shift_at_build_ = 0.0;
   bool built_ = false;
   std::int64_t builds_ = 0;
