@@ -15,7 +15,24 @@ void BlowUpGuard::fail(const std::string& what) const {
 }
 
 void BlowUpGuard::check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt) const {
+  // A cheap pass first (no branch per particle): it is false for a NaN or infinite value (the
+  // sums and comparisons propagate them) and for a step beyond the bound. Only then the exact
+  // pass below looks for the particle to name.
   const double max_fraction_sq = bounds_.max_step_fraction * bounds_.max_step_fraction;
+  const double gdot = flow.shear_rate;
+  const double dt_sq = dt * dt;
+  bool within = true;
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const Vec3& x = particles.position[k];
+    const Vec3& v = particles.velocity[k];
+    const Vec3& w = particles.angular_velocity[k];
+    const double cx = v.x() - gdot * x.y();
+    const double step_sq = (cx * cx + v.y() * v.y() + v.z() * v.z()) * dt_sq;
+    const double d = 2.0 * particles.radius[k];
+    const double finite = (x.x() + x.y() + x.z()) * 0.0 + (w.x() + w.y() + w.z()) * 0.0;
+    within &= (step_sq + finite <= max_fraction_sq * d * d);
+  }
+  if (within) return;
   for (std::size_t k = 0; k < particles.size(); ++k) {
     const Vec3& x = particles.position[k];
     const Vec3& v = particles.velocity[k];

@@ -93,6 +93,8 @@ void ContactForce::add_forces(const ForceContext& context, ParticleSystem& parti
   }
 }
 
+// The pair loop is written out in scalars: Eigen's 2-wide packets do not fit 3-vectors, and
+// the shuffles they need cost more than the arithmetic (callgrind, docs/benchmarks.md).
 void ContactForce::add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin,
                              std::size_t end, Vec3* force, Vec3* torque, std::vector<Contact>& contacts) {
   // The frictionless fast path: no history is looked up, kept or updated.
@@ -101,40 +103,62 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
   const Vec3* position = particles.position.data();
   const Vec3* velocity = particles.velocity.data();
   const double* radius = particles.radius.data();
+  const double stiffness = parameters_.stiffness;
+  const double damping = parameters_.damping;
+  // Locals, not members: the stores into force[] could alias members, and the compiler would
+  // reload every member per pair.
+  const NeighbourPair* pairs = context.pairs.data();
+  std::uint8_t* spring_held = spring_held_.data();
+  Vec3* stretch = stretch_.data();
   for (std::size_t p = begin; p < end; ++p) {
-    const NeighbourPair& pair = context.pairs[p];
-    const Vec3 branch = position[pair.j] - position[pair.i] + frame.shift(pair.image);
-    const double distance_sq = branch.squaredNorm();
+    const NeighbourPair& pair = pairs[p];
+    const Vec3& x_i = position[pair.i];
+    const Vec3& x_j = position[pair.j];
+    const double rx = x_j.x() - x_i.x() + (pair.image[0] * frame.size.x() + pair.image[1] * frame.layer_shift);
+    const double ry = x_j.y() - x_i.y() + pair.image[1] * frame.size.y();
+    const double rz = x_j.z() - x_i.z() + pair.image[2] * frame.size.z();
+    const double distance_sq = rx * rx + ry * ry + rz * rz;
     const double touching = radius[pair.i] + radius[pair.j];
     if (distance_sq >= touching * touching) {
-      if (with_friction && spring_held_[p]) {
-        spring_held_[p] = 0;
-        stretch_[p] = Vec3::Zero();
+      if (with_friction && spring_held[p]) {
+        spring_held[p] = 0;
+        stretch[p] = Vec3::Zero();
       }
       continue;
     }
 
     const double distance = std::sqrt(distance_sq);
-    const Vec3 n = branch / distance;
+    const double inverse = 1.0 / distance;
+    const Vec3 n(rx * inverse, ry * inverse, rz * inverse);
     const double overlap = touching - distance;
     // v_ij = v_i - v_j(image).
-    Vec3 v_ij = velocity[pair.i] - velocity[pair.j];
-    v_ij.x() -= frame.velocity_x(pair.image);
-    const double normal_force = parameters_.stiffness * overlap + parameters_.damping * v_ij.dot(n);
+    const Vec3& v_i = velocity[pair.i];
+    const Vec3& v_j = velocity[pair.j];
+    const Vec3 v_ij(v_i.x() - v_j.x() - pair.image[1] * frame.layer_velocity, v_i.y() - v_j.y(), v_i.z() - v_j.z());
+    const double normal_force =
+        stiffness * overlap + damping * (v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z());
 
-    Contact contact;
+    Contact& contact = contacts.emplace_back();
     contact.i = pair.i;
     contact.j = pair.j;
-    contact.separation.branch = branch;
+    contact.separation.branch = Vec3(rx, ry, rz);
     contact.separation.image = {pair.image[0], pair.image[1], pair.image[2]};
     contact.overlap = overlap;
     contact.normal_force = normal_force;
     if (with_friction) apply_friction(context, particles, p, n, v_ij, torque, contact);
 
-    const Vec3 force_on_i = -normal_force * n + contact.tangential_force;
-    force[pair.i] += force_on_i;
-    force[pair.j] -= force_on_i;
-    contacts.push_back(contact);
+    const Vec3& tangential = contact.tangential_force;
+    const double fx = tangential.x() - normal_force * n.x();
+    const double fy = tangential.y() - normal_force * n.y();
+    const double fz = tangential.z() - normal_force * n.z();
+    Vec3& f_i = force[pair.i];
+    Vec3& f_j = force[pair.j];
+    f_i.x() += fx;
+    f_i.y() += fy;
+    f_i.z() += fz;
+    f_j.x() -= fx;
+    f_j.y() -= fy;
+    f_j.z() -= fz;
   }
 }
 
@@ -150,48 +174,87 @@ void ContactForce::apply_friction(const ForceContext& context, const ParticleSys
     }
     return;
   }
-
-  Vec3 stretch = spring_held_[slot] ? stretch_[slot] : Vec3::Zero();
-  // (1) Bring the stored stretch into the current tangent plane, keeping its length (the
-  // contact has turned since it was stored); one that is all along n has no direction left.
-  const double stored = stretch.norm();
-  if (stored > 0.0) {
-    const Vec3 projected = stretch - n.dot(stretch) * n;
-    const double length = projected.norm();
-    stretch = length > 0.0 ? Vec3((stored / length) * projected) : Vec3::Zero();
+  const double nx = n.x();
+  const double ny = n.y();
+  const double nz = n.z();
+  double sx = 0.0;
+  double sy = 0.0;
+  double sz = 0.0;
+  if (spring_held_[slot]) {
+    // (1) Bring the stored stretch into the current tangent plane, keeping its length (the
+    // contact has turned since it was stored); one that is all along n has no direction left.
+    const Vec3& stored = stretch_[slot];
+    const double along = stored.x() * nx + stored.y() * ny + stored.z() * nz;
+    const double px = stored.x() - along * nx;
+    const double py = stored.y() - along * ny;
+    const double pz = stored.z() - along * nz;
+    const double stored_sq = stored.squaredNorm();
+    const double projected_sq = px * px + py * py + pz * pz;
+    if (projected_sq > 0.0) {
+      const double scale = std::sqrt(stored_sq / projected_sq);
+      sx = scale * px;
+      sy = scale * py;
+      sz = scale * pz;
+    }
   }
   const double a_i = particles.radius[contact.i];
   const double a_j = particles.radius[contact.j];
   // (2) Integrate the slip over the step (not at the module's initial evaluation, which starts
-  // the run without a step having been taken).
+  // the run without a step having been taken): the surface velocity v_ij + (a_i w_i + a_j w_j) x n,
+  // tangential part.
   if (context.advance_history) {
-    const Vec3 surface = v_ij + (a_i * particles.angular_velocity[contact.i] +
-                                 a_j * particles.angular_velocity[contact.j]).cross(n);
-    const Vec3 slip = surface - n.dot(surface) * n;
-    stretch += context.timestep * slip;
+    const Vec3& w_i = particles.angular_velocity[contact.i];
+    const Vec3& w_j = particles.angular_velocity[contact.j];
+    const double wx = a_i * w_i.x() + a_j * w_j.x();
+    const double wy = a_i * w_i.y() + a_j * w_j.y();
+    const double wz = a_i * w_i.z() + a_j * w_j.z();
+    const double ux = v_ij.x() + (wy * nz - wz * ny);
+    const double uy = v_ij.y() + (wz * nx - wx * nz);
+    const double uz = v_ij.z() + (wx * ny - wy * nx);
+    const double along = ux * nx + uy * ny + uz * nz;
+    const double dt = context.timestep;
+    sx += dt * (ux - along * nx);
+    sy += dt * (uy - along * ny);
+    sz += dt * (uz - along * nz);
   }
   // (3) The spring force on i.
-  Vec3 tangential = -tangential_stiffness_ * stretch;
+  const double k_t = tangential_stiffness_;
+  double tx = -k_t * sx;
+  double ty = -k_t * sy;
+  double tz = -k_t * sz;
   // (4) Coulomb: on the cone the contact slides, and the spring is shortened to match.
   const double bound = parameters_.friction *
                        (parameters_.cap == FrictionCap::reduced ? load - parameters_.critical_load : load);
-  const double magnitude = tangential.norm();
-  if (magnitude > bound) {
-    tangential *= bound / magnitude;
-    stretch = tangential / -tangential_stiffness_;
+  const double magnitude_sq = tx * tx + ty * ty + tz * tz;
+  if (magnitude_sq > bound * bound) {
+    const double scale = bound / std::sqrt(magnitude_sq);
+    tx *= scale;
+    ty *= scale;
+    tz *= scale;
+    sx = tx / -k_t;
+    sy = ty / -k_t;
+    sz = tz / -k_t;
     contact.state = ContactState::sliding;
   } else {
     contact.state = ContactState::sticking;
   }
-  contact.tangential_force = tangential;
-  contact.tangential_stretch = stretch;
+  contact.tangential_force = Vec3(tx, ty, tz);
+  contact.tangential_stretch = Vec3(sx, sy, sz);
   // The force acts at the contact point: lever a_i n from i's centre, -a_j n from j's (on which
   // the force is -F_t), so both torques are a n x F_t.
-  const Vec3 n_cross_force = n.cross(tangential);
-  torque[contact.i] += a_i * n_cross_force;
-  torque[contact.j] += a_j * n_cross_force;
-  stretch_[slot] = stretch;
-  spring_held_[slot] = stretch != Vec3::Zero() ? 1 : 0;
+  const double cx = ny * tz - nz * ty;
+  const double cy = nz * tx - nx * tz;
+  const double cz = nx * ty - ny * tx;
+  Vec3& torque_i = torque[contact.i];
+  Vec3& torque_j = torque[contact.j];
+  torque_i.x() += a_i * cx;
+  torque_i.y() += a_i * cy;
+  torque_i.z() += a_i * cz;
+  torque_j.x() += a_j * cx;
+  torque_j.y() += a_j * cy;
+  torque_j.z() += a_j * cz;
+  stretch_[slot] = contact.tangential_stretch;
+  spring_held_[slot] = (sx != 0.0 || sy != 0.0 || sz != 0.0) ? 1 : 0;
 }
 
 std::vector<Contact> ContactForce::contacts() const {

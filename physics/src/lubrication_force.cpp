@@ -37,29 +37,43 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
   const Vec3* position = particles.position.data();
   const Vec3* velocity = particles.velocity.data();
   const double* radius = particles.radius.data();
+  const double gap_max = parameters_.gap_max;
+  const double gap_min = parameters_.gap_min;
+  const NeighbourPair* pairs = context.pairs.data();  // a local: see ContactForce::add_range
   for (std::size_t p = begin; p < end; ++p) {
-    const NeighbourPair& pair = context.pairs[p];
+    const NeighbourPair& pair = pairs[p];
     const double a_i = radius[pair.i];
     const double a_j = radius[pair.j];
     const double touching = a_i + a_j;
     const double mean_radius = 0.5 * touching;
-    const double reach = touching + parameters_.gap_max * mean_radius;
-    const Vec3 branch = position[pair.j] - position[pair.i] + frame.shift(pair.image);
-    const double distance_sq = branch.squaredNorm();
+    const double reach = touching + gap_max * mean_radius;
+    // Written out in scalars, as in ContactForce::add_range.
+    const Vec3& x_i = position[pair.i];
+    const Vec3& x_j = position[pair.j];
+    const double rx = x_j.x() - x_i.x() + (pair.image[0] * frame.size.x() + pair.image[1] * frame.layer_shift);
+    const double ry = x_j.y() - x_i.y() + pair.image[1] * frame.size.y();
+    const double rz = x_j.z() - x_i.z() + pair.image[2] * frame.size.z();
+    const double distance_sq = rx * rx + ry * ry + rz * rz;
     if (distance_sq >= reach * reach) continue;  // h >= h_max: cut to zero, no shift
 
     const double distance = std::sqrt(distance_sq);
-    const Vec3 n = branch / distance;
-    const double effective_gap = std::max(distance - touching, parameters_.gap_min * mean_radius);
+    const double inverse = 1.0 / distance;
+    const Vec3 n(rx * inverse, ry * inverse, rz * inverse);
+    const double effective_gap = std::max(distance - touching, gap_min * mean_radius);
     // v_ij = v_i - v_j(image): the Lees-Edwards image velocity included.
-    Vec3 v_ij = velocity[pair.i] - velocity[pair.j];
-    v_ij.x() -= frame.velocity_x(pair.image);
-    const double approach = v_ij.dot(n);
-    const LubricationResistance resistance =
-        lubrication_resistance(parameters_.model, parameters_.viscosity, a_i, a_j, effective_gap);
+    const Vec3& v_i = velocity[pair.i];
+    const Vec3& v_j = velocity[pair.j];
+    const Vec3 v_ij(v_i.x() - v_j.x() - pair.image[1] * frame.layer_velocity, v_i.y() - v_j.y(), v_i.z() - v_j.z());
+    const double approach = v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z();
 
-    Vec3 force_on_i = -resistance.normal() * approach * n;
-    if (full) {
+    Vec3 force_on_i;
+    if (!full) {
+      const double normal = squeeze_resistance(parameters_.viscosity, a_i, a_j, effective_gap) * approach;
+      force_on_i = Vec3(-normal * n.x(), -normal * n.y(), -normal * n.z());
+    } else {
+      const LubricationResistance resistance =
+          lubrication_resistance(parameters_.model, parameters_.viscosity, a_i, a_j, effective_gap);
+      force_on_i = -resistance.normal() * approach * n;
       const Vec3& omega_i = particles.angular_velocity[pair.i];
       const Vec3& omega_j = particles.angular_velocity[pair.j];
       const Vec3 tangential_velocity = v_ij - approach * n;
@@ -75,11 +89,17 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
       torque[pair.j] +=
           -resistance.pump_j * slide - tangential(resistance.rotation_j * omega_j + resistance.rotation_ij * omega_i);
     }
-    force[pair.i] += force_on_i;
-    force[pair.j] -= force_on_i;
+    Vec3& f_i = force[pair.i];
+    Vec3& f_j = force[pair.j];
+    f_i.x() += force_on_i.x();
+    f_i.y() += force_on_i.y();
+    f_i.z() += force_on_i.z();
+    f_j.x() -= force_on_i.x();
+    f_j.y() -= force_on_i.y();
+    f_j.z() -= force_on_i.z();
 
     // "Touching" by the test ContactForce uses, so the records of the same pairs are annotated.
-    lubricated.push_back({pair.i, pair.j, branch, force_on_i, distance_sq < touching * touching});
+    lubricated.push_back({pair.i, pair.j, Vec3(rx, ry, rz), force_on_i, distance_sq < touching * touching});
   }
 }
 

@@ -12,17 +12,30 @@ StokesDrag::StokesDrag(double viscosity) : viscosity_(viscosity) {
 }
 
 void StokesDrag::add_forces(const ForceContext& context, ParticleSystem& particles) {
-  const SimpleShearFlow flow = context.box.flow();
-  const Vec3 omega_inf = flow.angular_velocity();
+  const double gdot = context.box.flow().shear_rate;
+  const double spin_inf_z = context.box.flow().angular_velocity().z();
   constexpr double pi = std::numbers::pi;
   const std::size_t n = particles.size();
   const int threads = context.buffers ? context.buffers->threads() : 1;
-  // Each particle is independent: any split over threads gives the same numbers.
+  const double* radius = particles.radius.data();
+  const Vec3* position = particles.position.data();
+  const Vec3* velocity = particles.velocity.data();
+  const Vec3* angular_velocity = particles.angular_velocity.data();
+  Vec3* force = particles.force.data();
+  Vec3* torque = particles.torque.data();
+  // Each particle is independent: any split over threads gives the same numbers. The flow is
+  // u = gdot y x_hat, omega_inf = -gdot/2 z_hat (SimpleShearFlow), written out per component.
 #pragma omp parallel for num_threads(threads) schedule(static) if (n >= min_pairs_per_parallel_loop)
   for (std::size_t k = 0; k < n; ++k) {
-    const double d = 2.0 * particles.radius[k];
-    particles.force[k] -= 3.0 * pi * viscosity_ * d * (particles.velocity[k] - flow.velocity_at(particles.position[k]));
-    particles.torque[k] -= pi * viscosity_ * d * d * d * (particles.angular_velocity[k] - omega_inf);
+    const double d = 2.0 * radius[k];
+    const double translation = 3.0 * pi * viscosity_ * d;
+    const double rotation = pi * viscosity_ * d * d * d;
+    force[k].x() -= translation * (velocity[k].x() - gdot * position[k].y());
+    force[k].y() -= translation * velocity[k].y();
+    force[k].z() -= translation * velocity[k].z();
+    torque[k].x() -= rotation * angular_velocity[k].x();
+    torque[k].y() -= rotation * angular_velocity[k].y();
+    torque[k].z() -= rotation * (angular_velocity[k].z() - spin_inf_z);
   }
 }
 
