@@ -17,6 +17,7 @@
 #include "thicket/physics/random_insertion_packer.hpp"
 #include "thicket/physics/species_mix.hpp"
 #include "thicket/physics/stokes_drag.hpp"
+#include "thicket/physics/spatial_order.hpp"
 #include "thicket/physics/timestep_rule.hpp"
 
 namespace thicket::physics {
@@ -85,11 +86,15 @@ InitialState packed_state(const Settings& scene, const Settings& particles, Fact
                                       " (try another seed or a lower volume_fraction)",
                number(phi) + " (" + error.what() + ")");
   }
-  // Start in the imposed flow: the affine velocity and the fluid's rotation.
+  // Start in the imposed flow: the affine velocity and the fluid's rotation. Ids follow a
+  // spatial order (slabs across the gradient, spatial_order.hpp), so that neighbours are near
+  // each other in memory at any N, and ids still ascend with the index.
   const SimpleShearFlow flow{scene.section("flow").real("shear_rate")};
+  const std::vector<std::size_t> placement = spatial_order(centres, state.box_size, sorted_diameters.back());
   state.seeds.resize(total);
   for (std::size_t k = 0; k < total; ++k) {
-    state.seeds[k] = {k, per_sphere[k], centres[k], flow.velocity_at(centres[k]), flow.angular_velocity()};
+    const std::size_t from = placement[k];
+    state.seeds[k] = {k, per_sphere[from], centres[from], flow.velocity_at(centres[from]), flow.angular_velocity()};
   }
   std::ostringstream species;
   species << total << " (";
