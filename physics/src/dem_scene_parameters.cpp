@@ -134,7 +134,7 @@ std::vector<ParameterSpec> dem_scene_parameters() {
                         1.0, inclusive));
   integrator->add(above(declare("neighbour_skin", ParameterType::real,
                                 "Verlet-list skin in units of the smallest diameter: larger lists, rarer rebuilds",
-                                "0.3"),
+                                "0.15"),
                         0.0, exclusive));
   specs.push_back(of(declare("integrator", ParameterType::section, "the time integration", "{}"), integrator));
   return specs;

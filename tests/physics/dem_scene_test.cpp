@@ -84,7 +84,7 @@ TEST_F(DemScene, CrossKeyMistakesPointAtTheKey) {
   EXPECT_EQ(error_key(run + "particles: {explicit: [{position: [1, 1, 1], diameter: 1},"
                             " {position: [1, 6, 1], diameter: 1}]}\nbox: {size: [5, 5, 5]}\n"),
             "particles.explicit[1].position");
-  EXPECT_EQ(error_key(run + "particles: {explicit: [{position: [1, 1, 1], diameter: 1}]}\nbox: {size: [2.5, 5, 5]}\n"
+  EXPECT_EQ(error_key(run + "particles: {explicit: [{position: [1, 1, 1], diameter: 1}]}\nbox: {size: [2.2, 5, 5]}\n"
                             "forces: {contact: {}}\n"),
             "box.size");
   EXPECT_EQ(error_key(run + "particles: {from: missing.h5}\n"), "particles.from");

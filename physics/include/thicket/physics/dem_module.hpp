@@ -20,9 +20,10 @@ namespace thicket::physics {
 struct DemOptions {
   double timestep = 1e-4;
   double fluid_viscosity = 1.0;  // eta_f, for the snapshot's stress units
-  // Verlet-list skin in units of the smallest diameter (0.3 d_s: a rebuild every few
-  // hundred steps at the reference scene's rates, few extra pairs).
-  double neighbour_skin = 0.3;
+  // Verlet-list skin in units of the smallest diameter. 0.15 d_s: with the flow-relative
+  // rebuild rule a rebuild still comes only every few thousand steps in the reference scene,
+  // and the list is ~25% shorter than at 0.3 (docs/benchmarks.md).
+  double neighbour_skin = 0.15;
   // Threads of the pair loops and the per-particle updates (OpenMP). Results are bitwise the
   // same for the same count, and agree to round-off between counts.
   int threads = 1;
