@@ -4,8 +4,14 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <boost/container/small_vector.hpp>
+
 namespace thicket::physics {
 namespace {
+
+// A query covers at most 3 (or 4, with the shifted column) cells per axis unless the axis is
+// searched whole: in place, so the per-particle query of a list build allocates nothing.
+using CellColumns = boost::container::small_vector<std::int32_t, 8>;
 
 std::int32_t positive_mod(std::int32_t a, std::int32_t n) {
   const std::int32_t r = a % n;
@@ -15,7 +21,7 @@ std::int32_t positive_mod(std::int32_t a, std::int32_t n) {
 // The cell columns along one axis covering [lo, hi], or all of them when the axis is searched
 // whole; each appears once.
 void covered_cells(double lo, double hi, double width, std::int32_t count, bool whole,
-                   std::vector<std::int32_t>& out) {
+                   CellColumns& out) {
   out.clear();
   if (whole) {
     for (std::int32_t c = 0; c < count; ++c) out.push_back(c);
@@ -71,8 +77,8 @@ void CellGrid::cells_near(const Vec3& point, double range, const LeesEdwardsBox&
       throw std::invalid_argument("CellGrid::cells_near: range exceeds the cell width");
     }
   }
-  std::vector<std::int32_t> zs;
-  std::vector<std::int32_t> xs;
+  CellColumns zs;
+  CellColumns xs;
   covered_cells(point.z() - range, point.z() + range, width_[2], counts_[2], whole_z, zs);
 
   const auto visit_layer = [&](std::int32_t cy, double shift) {

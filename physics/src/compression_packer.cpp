@@ -7,20 +7,37 @@
 
 #include "thicket/physics/lees_edwards_box.hpp"
 #include "thicket/physics/overlap_relaxation.hpp"
+#include "thicket/physics/spatial_order.hpp"
 
 namespace thicket::physics {
 
-CompressedPacking CompressionPacker::pack(std::span<const double> diameters, const Vec3& box_size) const {
+CompressedPacking CompressionPacker::pack(std::span<const double> given_diameters, const Vec3& box_size) const {
   double solid = 0.0;
-  for (const double d : diameters) solid += std::numbers::pi / 6.0 * d * d * d;
+  for (const double d : given_diameters) solid += std::numbers::pi / 6.0 * d * d * d;
   const double target = solid / box_size.prod();
   const double start = std::min(target, start_volume_fraction);
   // Diameters scale as the cube root of the volume fraction.
   double scale = std::cbrt(start / target);
-  std::vector<double> scaled(diameters.begin(), diameters.end());
+  std::vector<double> scaled(given_diameters.begin(), given_diameters.end());
   for (double& d : scaled) d *= scale;
-  CompressedPacking packing{RandomInsertionPacker(seed_).pack(scaled, box_size), 0.0};
+  const std::vector<Vec3> inserted = RandomInsertionPacker(seed_).pack(scaled, box_size);
+  // The relaxation works on the spheres in a spatial order (neighbours near in memory: at
+  // 1e5-1e6 spheres random order makes every pair access a cache miss); the result goes back
+  // in the given order at the end.
+  const double largest = *std::max_element(given_diameters.begin(), given_diameters.end());
+  const std::vector<std::size_t> order = spatial_order(inserted, box_size, largest);
+  std::vector<double> diameters(order.size());
+  CompressedPacking packing{std::vector<Vec3>(order.size()), 0.0};
   std::vector<Vec3>& centres = packing.centres;
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    diameters[k] = given_diameters[order[k]];
+    centres[k] = inserted[order[k]];
+  }
+  const auto in_given_order = [&order](CompressedPacking sorted) {
+    CompressedPacking result{std::vector<Vec3>(order.size()), sorted.max_overlap_fraction};
+    for (std::size_t k = 0; k < order.size(); ++k) result.centres[order[k]] = sorted.centres[k];
+    return result;
+  };
 
   const LeesEdwardsBox box(box_size, 0.0);
   OverlapRelaxation::Settings settings;
@@ -44,7 +61,7 @@ CompressedPacking CompressionPacker::pack(std::span<const double> diameters, con
   }
   // Below jamming the overlaps can go to zero; above it they stay. Take what a bounded polish
   // reaches, unless it made the worst overlap larger.
-  if (packing.max_overlap_fraction <= polish_tolerance) return packing;
+  if (packing.max_overlap_fraction <= polish_tolerance) return in_given_order(std::move(packing));
   OverlapRelaxation::Settings polish = settings;
   polish.tolerance = polish_tolerance;
   polish.max_iterations = 20000;
@@ -54,7 +71,7 @@ CompressedPacking CompressionPacker::pack(std::span<const double> diameters, con
     centres = std::move(polished);
     packing.max_overlap_fraction = result.max_overlap_fraction;
   }
-  return packing;
+  return in_given_order(std::move(packing));
 }
 
 }  // namespace thicket::physics
