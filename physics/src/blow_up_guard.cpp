@@ -5,6 +5,7 @@
 #include <string>
 
 #include "thicket/framework/simulation_error.hpp"
+#include "thicket/physics/pair_force_buffers.hpp"  // min_particles_per_parallel_loop
 
 namespace thicket::physics {
 
@@ -14,7 +15,8 @@ void BlowUpGuard::fail(const std::string& what) const {
   throw SimulationError(message.str());
 }
 
-void BlowUpGuard::check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt) const {
+void BlowUpGuard::check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
+                                  int threads) const {
   // A cheap pass first (no branch per particle): it is false for a NaN or infinite value (the
   // sums and comparisons propagate them) and for a step beyond the bound. Only then the exact
   // pass below looks for the particle to name.
@@ -22,7 +24,10 @@ void BlowUpGuard::check_particles(const ParticleSystem& particles, const SimpleS
   const double gdot = flow.shear_rate;
   const double dt_sq = dt * dt;
   bool within = true;
-  for (std::size_t k = 0; k < particles.size(); ++k) {
+  const std::size_t n = particles.size();
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(&& : within) \
+    if (n >= min_particles_per_parallel_loop)
+  for (std::size_t k = 0; k < n; ++k) {
     const Vec3& x = particles.position[k];
     const Vec3& v = particles.velocity[k];
     const Vec3& w = particles.angular_velocity[k];
@@ -30,7 +35,7 @@ void BlowUpGuard::check_particles(const ParticleSystem& particles, const SimpleS
     const double step_sq = (cx * cx + v.y() * v.y() + v.z() * v.z()) * dt_sq;
     const double d = 2.0 * particles.radius[k];
     const double finite = (x.x() + x.y() + x.z()) * 0.0 + (w.x() + w.y() + w.z()) * 0.0;
-    within &= (step_sq + finite <= max_fraction_sq * d * d);
+    within = within && (step_sq + finite <= max_fraction_sq * d * d);
   }
   if (within) return;
   for (std::size_t k = 0; k < particles.size(); ++k) {

@@ -44,7 +44,7 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
   }
   if (reach && !particles_.radius.empty()) {
     const double smallest_diameter = 2.0 * *std::min_element(particles_.radius.begin(), particles_.radius.end());
-    neighbours_.emplace(*reach, options_.neighbour_skin * smallest_diameter);
+    neighbours_.emplace(*reach, options_.neighbour_skin * smallest_diameter, options_.threads);
     neighbours_->build(particles_.position, particles_.radius, box_);
   }
   // Forces for the first half kick: no step has been taken, so no history is advanced.
@@ -81,14 +81,14 @@ void DemModule::evaluate_forces(bool advance_history) {
   ForceContext context = force_context();
   context.advance_history = advance_history;
   const bool threaded = buffers_.threads() > 1 && context.pairs.size() >= min_pairs_per_parallel_loop;
-  if (threaded) buffers_.clear(particles_.size());
+  if (threaded) buffers_.prepare(particles_.size());
   for (const auto& term : terms_) term->add_forces(context, particles_);
   if (threaded) buffers_.add_into(particles_);
 }
 
 void DemModule::check_state() const {
   const BlowUpGuard guard(options_.bounds, clock_);
-  guard.check_particles(particles_, box_.flow(), integrator_.timestep());
+  guard.check_particles(particles_, box_.flow(), integrator_.timestep(), options_.threads);
   for (const auto& term : terms_) term->check_bounds(guard, particles_);
 }
 

@@ -6,10 +6,11 @@
 #include <string>
 
 #include "thicket/physics/cell_grid.hpp"
+#include "thicket/physics/pair_force_buffers.hpp"  // min_particles_per_parallel_loop
 
 namespace thicket::physics {
 
-NeighbourList::NeighbourList(double reach, double skin) : reach_(reach), skin_(skin) {
+NeighbourList::NeighbourList(double reach, double skin, int threads) : reach_(reach), skin_(skin), threads_(threads) {
   if (!(reach >= 0.0) || !(skin > 0.0)) {
     throw std::invalid_argument("NeighbourList: reach must be >= 0 and skin > 0");
   }
@@ -64,11 +65,17 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const doubl
 void NeighbourList::add_displacements(std::span<const Vec3> positions, std::span<const Vec3> velocities,
                                       double shear_rate, double dt) {
   double max_sq = max_displacement_ * max_displacement_;
-  for (std::size_t k = 0; k < velocities.size(); ++k) {
-    Vec3 relative = velocities[k];
-    relative.x() -= shear_rate * positions[k].y();
-    displacement_[k] += relative * dt;
-    max_sq = std::max(max_sq, displacement_[k].squaredNorm());
+  const std::size_t n = velocities.size();
+  Vec3* displacement = displacement_.data();
+  // The maximum does not depend on the order: any split over threads gives the same.
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : max_sq) \
+    if (n >= min_particles_per_parallel_loop)
+  for (std::size_t k = 0; k < n; ++k) {
+    Vec3& d = displacement[k];
+    d.x() += (velocities[k].x() - shear_rate * positions[k].y()) * dt;
+    d.y() += velocities[k].y() * dt;
+    d.z() += velocities[k].z() * dt;
+    max_sq = std::max(max_sq, d.squaredNorm());
   }
   max_displacement_ = std::sqrt(max_sq);
 }

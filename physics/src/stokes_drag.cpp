@@ -25,7 +25,7 @@ void StokesDrag::add_forces(const ForceContext& context, ParticleSystem& particl
   Vec3* torque = particles.torque.data();
   // Each particle is independent: any split over threads gives the same numbers. The flow is
   // u = gdot y x_hat, omega_inf = -gdot/2 z_hat (SimpleShearFlow), written out per component.
-#pragma omp parallel for num_threads(threads) schedule(static) if (n >= min_pairs_per_parallel_loop)
+#pragma omp parallel for num_threads(threads) schedule(static) if (n >= min_particles_per_parallel_loop)
   for (std::size_t k = 0; k < n; ++k) {
     const double d = 2.0 * radius[k];
     const double translation = 3.0 * pi * viscosity_ * d;

@@ -3,13 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "thicket/physics/pair_force_buffers.hpp"  // min_particles_per_parallel_loop
+
 namespace thicket::physics {
-namespace {
-
-// Below this many particles a per-particle loop runs on one thread: the fork costs more.
-constexpr std::size_t min_particles_per_parallel_loop = 4096;
-
-}  // namespace
 
 VelocityVerlet::VelocityVerlet(double timestep, int threads) : dt_(timestep), threads_(threads) {
   if (!(timestep > 0.0) || !std::isfinite(timestep)) {

@@ -23,8 +23,10 @@ class BlowUpGuard {
  public:
   BlowUpGuard(const BlowUpBounds& bounds, const Clock& clock) : bounds_(bounds), clock_(clock) {}
 
-  // Non-finite positions or velocities, and the step displacement |v - u_inf(x)| dt.
-  void check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt) const;
+  // Non-finite positions or velocities, and the step displacement |v - u_inf(x)| dt; the
+  // cheap first pass runs on `threads` threads.
+  void check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
+                       int threads = 1) const;
   void check_overlap(std::uint64_t id_i, std::uint64_t id_j, double overlap, double smaller_diameter) const;
 
  private:

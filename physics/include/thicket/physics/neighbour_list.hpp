@@ -58,8 +58,9 @@ struct PairFrame {
 // relative to the flow counts: affine transport at the top of a tall box costs no rebuilds.
 class NeighbourList {
  public:
-  // `reach`: the largest surface gap at which a pair term acts (0 for contacts only).
-  NeighbourList(double reach, double skin);
+  // `reach`: the largest surface gap at which a pair term acts (0 for contacts only);
+  // `threads`: OpenMP threads of the per-step displacement update.
+  NeighbourList(double reach, double skin, int threads = 1);
 
   // Lists the pairs anew from positions inside the box. Throws std::invalid_argument if the
   // box is too small for the minimum-image convention at this cutoff
@@ -81,6 +82,7 @@ class NeighbourList {
  private:
   double reach_;
   double skin_;
+  int threads_;
   double cutoff_ = 0.0;  // 2 a_max + reach + skin at the last build
   std::vector<NeighbourPair> pairs_;
   std::vector<Vec3> displacement_;

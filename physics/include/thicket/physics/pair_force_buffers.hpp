@@ -19,13 +19,15 @@ class PairForceBuffers {
   explicit PairForceBuffers(int threads);
 
   [[nodiscard]] int threads() const { return threads_; }
-  // Zeroes the extra threads' arrays for `particles` particles (allocates only when N grows).
-  void clear(std::size_t particles);
+  // Sizes the extra threads' arrays for `particles` particles, zeroed; a no-op when they
+  // already are (add_into leaves them zeroed).
+  void prepare(std::size_t particles);
   // Where thread `thread` adds its forces and torques.
   [[nodiscard]] Vec3* force(int thread, ParticleSystem& particles);
   [[nodiscard]] Vec3* torque(int thread, ParticleSystem& particles);
-  // Adds the extra threads' sums into the particles' forces and torques.
-  void add_into(ParticleSystem& particles) const;
+  // Adds the extra threads' sums into the particles' forces and torques, in thread order, and
+  // zeroes them for the next evaluation (one pass over the arrays instead of two).
+  void add_into(ParticleSystem& particles);
 
  private:
   int threads_;
@@ -33,8 +35,9 @@ class PairForceBuffers {
   std::vector<std::vector<Vec3>> torque_;
 };
 
-// Below this many pairs (or particles) a loop runs on one thread: the fork costs more than
-// it saves.
+// Below this many pairs a pair loop runs on one thread, and below this many particles a
+// per-particle loop does: the fork and join (~1 us) cost more than they save.
 inline constexpr std::size_t min_pairs_per_parallel_loop = 2048;
+inline constexpr std::size_t min_particles_per_parallel_loop = 1024;
 
 }  // namespace thicket::physics
