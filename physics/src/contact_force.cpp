@@ -76,14 +76,14 @@ void ContactForce::add_forces(const ForceContext& context, ParticleSystem& parti
   const std::size_t threads = context.buffers ? static_cast<std::size_t>(context.buffers->threads()) : 1;
   contacts_.resize(threads);
   deepest_.assign(threads, std::nullopt);
-  for (auto& list : contacts_) list.clear();
+  for (auto& list : contacts_) list.value.clear();
   for_pair_ranges(context, particles, [&](int thread, std::size_t begin, std::size_t end, Vec3* force, Vec3* torque) {
-    add_range(context, particles, begin, end, force, torque, contacts_[static_cast<std::size_t>(thread)]);
+    add_range(context, particles, begin, end, force, torque, contacts_[static_cast<std::size_t>(thread)].value);
   });
   for (std::size_t t = 0; t < threads; ++t) {
     double deepest_fraction = 0.0;
-    for (std::size_t c = 0; c < contacts_[t].size(); ++c) {
-      const Contact& contact = contacts_[t][c];
+    for (std::size_t c = 0; c < contacts_[t].value.size(); ++c) {
+      const Contact& contact = contacts_[t].value[c];
       const double fraction = contact.overlap / (2.0 * std::min(particles.radius[contact.i], particles.radius[contact.j]));
       if (fraction > deepest_fraction) {
         deepest_fraction = fraction;
@@ -259,7 +259,7 @@ void ContactForce::apply_friction(const ForceContext& context, const ParticleSys
 
 std::vector<Contact> ContactForce::contacts() const {
   std::vector<Contact> all;
-  for (const auto& list : contacts_) all.insert(all.end(), list.begin(), list.end());
+  for (const auto& list : contacts_) all.insert(all.end(), list.value.begin(), list.value.end());
   return all;
 }
 
@@ -285,7 +285,7 @@ void ContactForce::add_stress(const ForceContext& context, const ParticleSystem&
   (void)particles;
   Mat3 sum = Mat3::Zero();
   for (const auto& list : contacts_) {
-    for (const Contact& contact : list) {
+    for (const Contact& contact : list.value) {
       const Vec3 force_on_i =
           -contact.normal_force * contact.separation.branch.normalized() + contact.tangential_force;
       sum += contact.separation.branch * force_on_i.transpose();
@@ -296,8 +296,8 @@ void ContactForce::add_stress(const ForceContext& context, const ParticleSystem&
 
 void ContactForce::describe_contacts(std::vector<ContactRecord>& records) const {
   for (const auto& list : contacts_) {
-    records.reserve(records.size() + list.size());
-    for (const Contact& contact : list) {
+    records.reserve(records.size() + list.value.size());
+    for (const Contact& contact : list.value) {
       ContactRecord record;
       record.i = contact.i;
       record.j = contact.j;
@@ -317,7 +317,7 @@ void ContactForce::check_bounds(const BlowUpGuard& guard, const ParticleSystem& 
   double deepest_fraction = 0.0;
   for (std::size_t t = 0; t < deepest_.size(); ++t) {
     if (!deepest_[t]) continue;
-    const Contact& contact = contacts_[t][*deepest_[t]];
+    const Contact& contact = contacts_[t].value[*deepest_[t]];
     const double fraction = contact.overlap / (2.0 * std::min(particles.radius[contact.i], particles.radius[contact.j]));
     if (fraction > deepest_fraction) {
       deepest_fraction = fraction;

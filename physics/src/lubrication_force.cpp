@@ -23,9 +23,9 @@ LubricationForce::LubricationForce(const LubricationParameters& parameters, doub
 void LubricationForce::add_forces(const ForceContext& context, ParticleSystem& particles) {
   const std::size_t threads = context.buffers ? static_cast<std::size_t>(context.buffers->threads()) : 1;
   pairs_.resize(threads);
-  for (auto& list : pairs_) list.clear();
+  for (auto& list : pairs_) list.value.clear();
   for_pair_ranges(context, particles, [&](int thread, std::size_t begin, std::size_t end, Vec3* force, Vec3* torque) {
-    add_range(context, particles, begin, end, force, torque, pairs_[static_cast<std::size_t>(thread)]);
+    add_range(context, particles, begin, end, force, torque, pairs_[static_cast<std::size_t>(thread)].value);
   });
 }
 
@@ -105,7 +105,7 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
 
 std::vector<LubricatedPair> LubricationForce::pairs() const {
   std::vector<LubricatedPair> all;
-  for (const auto& list : pairs_) all.insert(all.end(), list.begin(), list.end());
+  for (const auto& list : pairs_) all.insert(all.end(), list.value.begin(), list.value.end());
   return all;
 }
 
@@ -114,7 +114,7 @@ void LubricationForce::add_stress(const ForceContext& context, const ParticleSys
   (void)particles;
   Mat3 sum = Mat3::Zero();
   for (const auto& list : pairs_) {
-    for (const LubricatedPair& pair : list) sum += pair.branch * pair.force_on_i.transpose();
+    for (const LubricatedPair& pair : list.value) sum += pair.branch * pair.force_on_i.transpose();
   }
   stress.lubrication += 0.5 * (sum + sum.transpose()) / context.box.volume();
 }
@@ -123,7 +123,7 @@ void LubricationForce::annotate_contacts(std::vector<ContactRecord>& contacts) c
   // The touching pairs sorted by (i, j), so the records may come in any order.
   std::vector<const LubricatedPair*> touching;
   for (const auto& list : pairs_) {
-    for (const LubricatedPair& pair : list) {
+    for (const LubricatedPair& pair : list.value) {
       if (pair.touching) touching.push_back(&pair);
     }
   }

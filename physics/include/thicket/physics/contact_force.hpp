@@ -7,6 +7,7 @@
 
 #include "thicket/physics/contact_history.hpp"
 #include "thicket/physics/force_term.hpp"
+#include "thicket/physics/pair_force_buffers.hpp"
 
 namespace thicket::physics {
 
@@ -94,7 +95,7 @@ class ContactForce final : public ForceTerm {
   ContactParameters parameters_;
   double tangential_stiffness_;  // k_t
   // The contacts found by each thread at the last add_forces; thread order is pair order.
-  std::vector<std::vector<Contact>> contacts_;
+  std::vector<ThreadLocal<std::vector<Contact>>> contacts_;
   // Per thread, the contact with the largest overlap relative to its smaller diameter, for the
   // guard (an index into that thread's contacts), and that fraction.
   std::vector<std::optional<std::size_t>> deepest_;

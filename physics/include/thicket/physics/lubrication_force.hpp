@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "thicket/physics/force_term.hpp"
+#include "thicket/physics/pair_force_buffers.hpp"
 #include "thicket/physics/lubrication_resistance.hpp"
 
 namespace thicket::physics {
@@ -61,7 +62,7 @@ class LubricationForce final : public ForceTerm {
 
   LubricationParameters parameters_;
   double reach_;
-  std::vector<std::vector<LubricatedPair>> pairs_;  // per thread; thread order is pair order
+  std::vector<ThreadLocal<std::vector<LubricatedPair>>> pairs_;  // per thread; thread order is pair order
 };
 
 }  // namespace thicket::physics

@@ -35,6 +35,14 @@ class PairForceBuffers {
   std::vector<std::vector<Vec3>> torque_;
 };
 
+// One thread's own object, alone on its cache lines: per-thread vectors side by side would
+// have the threads write the same line at every push_back (false sharing made two threads
+// slower than one; docs/benchmarks.md).
+template <class T>
+struct alignas(64) ThreadLocal {
+  T value;
+};
+
 // Below this many pairs a pair loop runs on one thread, and below this many particles a
 // per-particle loop does: the fork and join (~1 us) cost more than they save.
 inline constexpr std::size_t min_pairs_per_parallel_loop = 2048;
