@@ -14,7 +14,7 @@ pre-sheared state (strain 1, made by thicket) with every tangential spring relax
   (c) contacts + squeeze lubrication + drag (lubricate/poly flaglog 0, flagfld 1, flagHI 1),
       dt 1e-4 (LAMMPS oscillates at 2e-4)
 
-Default mode: for 1 and 2 threads (thicket: OMP_NUM_THREADS; LAMMPS: MPI ranks) and for
+Default mode: for 1 and 2 threads (thicket: integrator.threads; LAMMPS: MPI ranks) and for
 --repetitions rounds, run every case in both codes, alternating the codes (and which goes first),
 with the same dt, the same number of steps and the same initial configuration; print
 particle-steps per second (median and spread over the rounds) and the ratio thicket/LAMMPS.
@@ -192,6 +192,9 @@ def run_thicket(thicket, scene_dict, name, workdir, threads, overrides=()):
     env = dict(os.environ, OMP_NUM_THREADS=str(threads))
     command = [str(thicket), "run", str(scene_path), "-o", str(output), "--overwrite", "--quiet",
                "--summary", str(summary_path)]
+    # thicket's thread count is the scene key integrator.threads (OMP_NUM_THREADS is set too,
+    # for the record, but thicket does not read it).
+    command += ["--set", f"integrator.threads={threads}"]
     for override in overrides:
         command += ["--set", override]
     result = subprocess.run(command, env=env, capture_output=True, text=True)

@@ -119,7 +119,9 @@ def scene_text(count: int, steps: int, seed: int, from_file: Path | None) -> str
 def run_thicket(thicket: Path, scene: Path, output: Path, summary: Path, log: Path, env: dict) -> RunMeasurement:
     """Runs thicket in a fresh process; times the set-up from its first stderr line."""
     measurement = RunMeasurement(load_before=os.getloadavg()[0])
-    command = [str(thicket), "run", str(scene), "-o", str(output), "--overwrite", "--summary", str(summary)]
+    # thicket takes its thread count from the scene (integrator.threads), not from OMP_NUM_THREADS.
+    command = [str(thicket), "run", str(scene), "-o", str(output), "--overwrite", "--summary", str(summary),
+               "--set", f"integrator.threads={env.get('OMP_NUM_THREADS', '1')}"]
     summary.unlink(missing_ok=True)
     started = time.monotonic()
     setup_done = None
@@ -314,6 +316,10 @@ def parse_arguments() -> argparse.Namespace:
     parser.add_argument("--sizes", default=",".join(str(n) for n in DEFAULT_SIZES),
                         help="comma-separated particle counts (default %(default)s; 1e5 and 1e6 notation accepted)")
     parser.add_argument("--threads", type=int, default=1, help="OMP_NUM_THREADS for thicket (default 1)")
+    parser.add_argument("--steps", type=int, default=0,
+                        help="the same number of steps at every N (default: --steps-scale's rule). The same "
+                             "steps after the packing put every N in the same physical state (contact count), "
+                             "so that the cost per particle-step compares like with like")
     parser.add_argument("--steps-scale", type=float, default=1.0,
                         help=f"multiplies the steps per run: round(scale * {PARTICLE_STEPS_PER_RUN:.0e} / N), "
                              f"at least {MIN_STEPS} (default 1: 5e4 steps at 1e3, 50 at 1e6)")
@@ -357,7 +363,7 @@ def main() -> int:
     results = []
     for count in args.sizes:
         result = SizeResult(count)
-        steps = steps_for(count, args.steps_scale)
+        steps = args.steps if args.steps else steps_for(count, args.steps_scale)
         print(f"N = {count}: {steps} steps", flush=True)
         start_from = cached_state(args, env, count, result) if args.reuse_state else None
         scene = args.work_dir / f"scaling-N{count}.yaml"
