@@ -73,33 +73,27 @@ void ContactForce::attach_springs(const ForceContext& context, const ParticleSys
 
 void ContactForce::add_forces(const ForceContext& context, ParticleSystem& particles) {
   if (frictional()) attach_springs(context, particles);
+  slot_pairs_ = context.pairs;
+  frame_ = context.pair_frame();
   const std::size_t threads = context.buffers ? static_cast<std::size_t>(context.buffers->threads()) : 1;
   contacts_.resize(threads);
-  deepest_.assign(threads, std::nullopt);
+  deepest_.resize(threads);
   for (auto& list : contacts_) list.value.clear();
+  for (auto& deepest : deepest_) deepest.value.reset();
   for_pair_ranges(context, particles, [&](int thread, std::size_t begin, std::size_t end, Vec3* force, Vec3* torque) {
-    add_range(context, particles, begin, end, force, torque, contacts_[static_cast<std::size_t>(thread)].value);
+    const auto t = static_cast<std::size_t>(thread);
+    add_range(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value);
   });
-  for (std::size_t t = 0; t < threads; ++t) {
-    double deepest_fraction = 0.0;
-    for (std::size_t c = 0; c < contacts_[t].value.size(); ++c) {
-      const Contact& contact = contacts_[t].value[c];
-      const double fraction = contact.overlap / (2.0 * std::min(particles.radius[contact.i], particles.radius[contact.j]));
-      if (fraction > deepest_fraction) {
-        deepest_fraction = fraction;
-        deepest_[t] = c;
-      }
-    }
-  }
 }
 
 // The pair loop is written out in scalars: Eigen's 2-wide packets do not fit 3-vectors, and
 // the shuffles they need cost more than the arithmetic (callgrind, docs/benchmarks.md).
 void ContactForce::add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin,
-                             std::size_t end, Vec3* force, Vec3* torque, std::vector<Contact>& contacts) {
+                             std::size_t end, Vec3* force, Vec3* torque, std::vector<TouchingPair>& touching,
+                             std::optional<std::size_t>& deepest) {
   // The frictionless fast path: no history is looked up, kept or updated.
   const bool with_friction = frictional();
-  const PairFrame frame = context.pair_frame();
+  const PairFrame& frame = frame_;
   const Vec3* position = particles.position.data();
   const Vec3* velocity = particles.velocity.data();
   const double* radius = particles.radius.data();
@@ -110,6 +104,7 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
   const NeighbourPair* pairs = context.pairs.data();
   std::uint8_t* spring_held = spring_held_.data();
   Vec3* stretch = stretch_.data();
+  double deepest_fraction = 0.0;
   for (std::size_t p = begin; p < end; ++p) {
     const NeighbourPair& pair = pairs[p];
     const Vec3& x_i = position[pair.i];
@@ -118,8 +113,10 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
     const double ry = x_j.y() - x_i.y() + pair.image[1] * frame.size.y();
     const double rz = x_j.z() - x_i.z() + pair.image[2] * frame.size.z();
     const double distance_sq = rx * rx + ry * ry + rz * rz;
-    const double touching = radius[pair.i] + radius[pair.j];
-    if (distance_sq >= touching * touching) {
+    const double a_i = radius[pair.i];
+    const double a_j = radius[pair.j];
+    const double touching_distance = a_i + a_j;
+    if (distance_sq >= touching_distance * touching_distance) {
       if (with_friction && spring_held[p]) {
         spring_held[p] = 0;
         stretch[p] = Vec3::Zero();
@@ -130,7 +127,7 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
     const double distance = std::sqrt(distance_sq);
     const double inverse = 1.0 / distance;
     const Vec3 n(rx * inverse, ry * inverse, rz * inverse);
-    const double overlap = touching - distance;
+    const double overlap = touching_distance - distance;
     // v_ij = v_i - v_j(image).
     const Vec3& v_i = velocity[pair.i];
     const Vec3& v_j = velocity[pair.j];
@@ -138,16 +135,12 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
     const double normal_force =
         stiffness * overlap + damping * (v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z());
 
-    Contact& contact = contacts.emplace_back();
-    contact.i = pair.i;
-    contact.j = pair.j;
-    contact.separation.branch = Vec3(rx, ry, rz);
-    contact.separation.image = {pair.image[0], pair.image[1], pair.image[2]};
-    contact.overlap = overlap;
+    TouchingPair& contact = touching.emplace_back();
+    contact.slot = static_cast<std::uint32_t>(p);
     contact.normal_force = normal_force;
-    if (with_friction) apply_friction(context, particles, p, n, v_ij, torque, contact);
-
-    const Vec3& tangential = contact.tangential_force;
+    const Vec3 tangential = with_friction ? apply_friction(context, particles, p, pair.i, pair.j, n, v_ij,
+                                                           normal_force, torque, contact.state)
+                                          : Vec3::Zero();
     const double fx = tangential.x() - normal_force * n.x();
     const double fy = tangential.y() - normal_force * n.y();
     const double fz = tangential.z() - normal_force * n.z();
@@ -159,20 +152,28 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
     f_j.x() -= fx;
     f_j.y() -= fy;
     f_j.z() -= fz;
+
+    const double fraction = overlap / (2.0 * std::min(a_i, a_j));
+    if (fraction > deepest_fraction) {
+      deepest_fraction = fraction;
+      deepest = touching.size() - 1;
+    }
   }
 }
 
-void ContactForce::apply_friction(const ForceContext& context, const ParticleSystem& particles, std::size_t slot,
-                                  const Vec3& n, const Vec3& v_ij, Vec3* torque, Contact& contact) {
+Vec3 ContactForce::apply_friction(const ForceContext& context, const ParticleSystem& particles, std::size_t slot,
+                                  std::uint32_t i, std::uint32_t j, const Vec3& n, const Vec3& v_ij,
+                                  double normal_force, Vec3* torque, ContactState& state) {
   // |F_n| includes the dashpot, as LAMMPS gran/hooke/history takes it for the Coulomb bound.
-  const double load = std::abs(contact.normal_force);
+  const double load = std::abs(normal_force);
   // Critical load model: below (or at) F_CLM the contact is frictionless and forgets its spring.
   if (!(load > parameters_.critical_load)) {
     if (spring_held_[slot]) {
       spring_held_[slot] = 0;
       stretch_[slot] = Vec3::Zero();
     }
-    return;
+    state = ContactState::frictionless;
+    return Vec3::Zero();
   }
   const double nx = n.x();
   const double ny = n.y();
@@ -197,14 +198,14 @@ void ContactForce::apply_friction(const ForceContext& context, const ParticleSys
       sz = scale * pz;
     }
   }
-  const double a_i = particles.radius[contact.i];
-  const double a_j = particles.radius[contact.j];
+  const double a_i = particles.radius[i];
+  const double a_j = particles.radius[j];
   // (2) Integrate the slip over the step (not at the module's initial evaluation, which starts
   // the run without a step having been taken): the surface velocity v_ij + (a_i w_i + a_j w_j) x n,
   // tangential part.
   if (context.advance_history) {
-    const Vec3& w_i = particles.angular_velocity[contact.i];
-    const Vec3& w_j = particles.angular_velocity[contact.j];
+    const Vec3& w_i = particles.angular_velocity[i];
+    const Vec3& w_j = particles.angular_velocity[j];
     const double wx = a_i * w_i.x() + a_j * w_j.x();
     const double wy = a_i * w_i.y() + a_j * w_j.y();
     const double wz = a_i * w_i.z() + a_j * w_j.z();
@@ -234,32 +235,57 @@ void ContactForce::apply_friction(const ForceContext& context, const ParticleSys
     sx = tx / -k_t;
     sy = ty / -k_t;
     sz = tz / -k_t;
-    contact.state = ContactState::sliding;
+    state = ContactState::sliding;
   } else {
-    contact.state = ContactState::sticking;
+    state = ContactState::sticking;
   }
-  contact.tangential_force = Vec3(tx, ty, tz);
-  contact.tangential_stretch = Vec3(sx, sy, sz);
   // The force acts at the contact point: lever a_i n from i's centre, -a_j n from j's (on which
   // the force is -F_t), so both torques are a n x F_t.
   const double cx = ny * tz - nz * ty;
   const double cy = nz * tx - nx * tz;
   const double cz = nx * ty - ny * tx;
-  Vec3& torque_i = torque[contact.i];
-  Vec3& torque_j = torque[contact.j];
+  Vec3& torque_i = torque[i];
+  Vec3& torque_j = torque[j];
   torque_i.x() += a_i * cx;
   torque_i.y() += a_i * cy;
   torque_i.z() += a_i * cz;
   torque_j.x() += a_j * cx;
   torque_j.y() += a_j * cy;
   torque_j.z() += a_j * cz;
-  stretch_[slot] = contact.tangential_stretch;
+  stretch_[slot] = Vec3(sx, sy, sz);
   spring_held_[slot] = (sx != 0.0 || sy != 0.0 || sz != 0.0) ? 1 : 0;
+  return {tx, ty, tz};
 }
 
-std::vector<Contact> ContactForce::contacts() const {
+Contact ContactForce::expand(const TouchingPair& touching, const ParticleSystem& particles) const {
+  const NeighbourPair& pair = slot_pairs_[touching.slot];
+  Contact contact;
+  contact.i = pair.i;
+  contact.j = pair.j;
+  // The same sum as in add_range, so the branch is the one the force used, bit for bit.
+  const Vec3& x_i = particles.position[pair.i];
+  const Vec3& x_j = particles.position[pair.j];
+  contact.separation.branch =
+      Vec3(x_j.x() - x_i.x() + (pair.image[0] * frame_.size.x() + pair.image[1] * frame_.layer_shift),
+           x_j.y() - x_i.y() + pair.image[1] * frame_.size.y(), x_j.z() - x_i.z() + pair.image[2] * frame_.size.z());
+  contact.separation.image = {pair.image[0], pair.image[1], pair.image[2]};
+  contact.overlap = particles.radius[pair.i] + particles.radius[pair.j] - std::sqrt(contact.separation.branch.squaredNorm());
+  contact.normal_force = touching.normal_force;
+  contact.state = touching.state;
+  if (frictional() && touching.state != ContactState::frictionless) {
+    // The slot holds s = -F_t/k_t as the force loop left it (the capped spring on the cone), so
+    // this is the force it applied, to the rounding of one multiplication.
+    contact.tangential_stretch = stretch_[touching.slot];
+    contact.tangential_force = -tangential_stiffness_ * contact.tangential_stretch;
+  }
+  return contact;
+}
+
+std::vector<Contact> ContactForce::contacts(const ParticleSystem& particles) const {
   std::vector<Contact> all;
-  for (const auto& list : contacts_) all.insert(all.end(), list.value.begin(), list.value.end());
+  for (const auto& list : contacts_) {
+    for (const TouchingPair& touching : list.value) all.push_back(expand(touching, particles));
+  }
   return all;
 }
 
@@ -282,10 +308,10 @@ std::vector<TangentialSpring> ContactForce::tangential_springs(const ParticleSys
 
 void ContactForce::add_stress(const ForceContext& context, const ParticleSystem& particles,
                               StressParts& stress) const {
-  (void)particles;
   Mat3 sum = Mat3::Zero();
   for (const auto& list : contacts_) {
-    for (const Contact& contact : list.value) {
+    for (const TouchingPair& touching : list.value) {
+      const Contact contact = expand(touching, particles);
       const Vec3 force_on_i =
           -contact.normal_force * contact.separation.branch.normalized() + contact.tangential_force;
       sum += contact.separation.branch * force_on_i.transpose();
@@ -294,10 +320,11 @@ void ContactForce::add_stress(const ForceContext& context, const ParticleSystem&
   stress.contact += 0.5 * (sum + sum.transpose()) / context.box.volume();
 }
 
-void ContactForce::describe_contacts(std::vector<ContactRecord>& records) const {
+void ContactForce::describe_contacts(const ParticleSystem& particles, std::vector<ContactRecord>& records) const {
   for (const auto& list : contacts_) {
     records.reserve(records.size() + list.value.size());
-    for (const Contact& contact : list.value) {
+    for (const TouchingPair& touching : list.value) {
+      const Contact contact = expand(touching, particles);
       ContactRecord record;
       record.i = contact.i;
       record.j = contact.j;
@@ -313,15 +340,15 @@ void ContactForce::describe_contacts(std::vector<ContactRecord>& records) const 
 }
 
 void ContactForce::check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const {
-  const Contact* deepest = nullptr;
+  std::optional<Contact> deepest;
   double deepest_fraction = 0.0;
   for (std::size_t t = 0; t < deepest_.size(); ++t) {
-    if (!deepest_[t]) continue;
-    const Contact& contact = contacts_[t].value[*deepest_[t]];
+    if (!deepest_[t].value) continue;
+    const Contact contact = expand(contacts_[t].value[*deepest_[t].value], particles);
     const double fraction = contact.overlap / (2.0 * std::min(particles.radius[contact.i], particles.radius[contact.j]));
     if (fraction > deepest_fraction) {
       deepest_fraction = fraction;
-      deepest = &contact;
+      deepest = contact;
     }
   }
   if (!deepest) return;

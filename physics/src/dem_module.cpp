@@ -144,7 +144,7 @@ const SnapshotView& DemModule::snapshot(Needs needs) {
   const ForceContext context = force_context();
   if (needs.has(Need::contacts)) {
     contact_records_.clear();
-    for (const auto& term : terms_) term->describe_contacts(contact_records_);
+    for (const auto& term : terms_) term->describe_contacts(particles_, contact_records_);
     for (const auto& term : terms_) term->annotate_contacts(contact_records_);
     // The terms give the image of the neighbour list's frame; observers get the one that
     // joins the wrapped positions (the branch is the same vector).

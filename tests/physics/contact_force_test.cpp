@@ -103,12 +103,12 @@ TEST(ContactForce, NewtonsThirdLawHoldsExactlyAlsoForUnequalSpheresThroughTheIma
   ASSERT_EQ(list.pairs().size(), 1u);
   ContactForce contact({stiffness, 30.0});
   contact.add_forces(ForceContext{box, list.pairs(), 1e-4}, particles);
-  ASSERT_EQ(contact.contacts().size(), 1u);
-  EXPECT_EQ(contact.contacts()[0].separation.image[1], -1);
+  ASSERT_EQ(contact.contacts(particles).size(), 1u);
+  EXPECT_EQ(contact.contacts(particles)[0].separation.image[1], -1);
   EXPECT_GT(particles.force[0].norm(), 0.0);
   for (int c = 0; c < 3; ++c) EXPECT_EQ(particles.force[0][c], -particles.force[1][c]);
   // Repulsive: the force on i points away from j.
-  EXPECT_LT(particles.force[0].dot(contact.contacts()[0].separation.branch), 0.0);
+  EXPECT_LT(particles.force[0].dot(contact.contacts(particles)[0].separation.branch), 0.0);
 }
 
 TEST(ContactForce, ManyBodyForcesSumToZero) {
@@ -132,7 +132,7 @@ TEST(ContactForce, ManyBodyForcesSumToZero) {
     sum += f;
     magnitude += f.norm();
   }
-  EXPECT_GT(contact.contacts().size(), 100u);
+  EXPECT_GT(contact.contacts(particles).size(), 100u);
   // Each pair contributes f and -f exactly; the total is the rounding of the summation.
   EXPECT_LT(sum.norm(), 1e-13 * magnitude);
 }

@@ -133,8 +133,8 @@ TEST(ContactHistory, SpringFollowsTheIdsThroughAChangedListAndParticleOrder) {
   };
   evaluate({{0, 1}});
   evaluate({{1, 2}, {0, 2}, {0, 1}});
-  ASSERT_EQ(term.contacts().size(), 1u);
-  EXPECT_LT((term.contacts()[0].tangential_force - 2.0 * increment).norm(), 1e-13);
+  ASSERT_EQ(term.contacts(particles).size(), 1u);
+  EXPECT_LT((term.contacts(particles)[0].tangential_force - 2.0 * increment).norm(), 1e-13);
   const std::vector<TangentialSpring> springs = term.tangential_springs(particles);
   ASSERT_EQ(springs.size(), 1u);
   EXPECT_EQ(springs[0].id_i, 3u);
@@ -146,9 +146,9 @@ TEST(ContactHistory, SpringFollowsTheIdsThroughAChangedListAndParticleOrder) {
   ParticleSystem reordered = make_particles(std::vector<ParticleSeed>{seeds[1], seeds[2], seeds[0]}, 1.0);
   particles = reordered;
   evaluate({{0, 2}, {1, 2}});
-  ASSERT_EQ(term.contacts().size(), 1u);
+  ASSERT_EQ(term.contacts(particles).size(), 1u);
   // Particle id 7 (index 2 now) feels 3 increments; the contact's i is now id 3, so its F_t is -that.
-  EXPECT_LT((term.contacts()[0].tangential_force + 3.0 * increment).norm(), 1e-13);
+  EXPECT_LT((term.contacts(particles)[0].tangential_force + 3.0 * increment).norm(), 1e-13);
   const Vec3 tangential_on_7 = particles.force[2] - particles.force[2].dot(Vec3::UnitX()) * Vec3::UnitX();
   EXPECT_LT((tangential_on_7 - 3.0 * increment).norm(), 1e-12);
 }

@@ -58,8 +58,8 @@ struct TwoSpheres {
   Contact evaluate(ContactForce& term) {
     particles.clear_forces();
     term.add_forces(ForceContext{box, pairs, dt}, particles);
-    EXPECT_EQ(term.contacts().size(), 1u);
-    return term.contacts().front();
+    EXPECT_EQ(term.contacts(particles).size(), 1u);
+    return term.contacts(particles).front();
   }
 
   Vec3 centre{6.0, 6.0, 6.0};
@@ -87,7 +87,7 @@ TEST(Friction, StickingSpringIsKtTimesTheIntegratedSlip) {
   ContactForce term(frictional(10.0));
   const int evaluations = 20;
   for (int k = 0; k < evaluations; ++k) (void)pair.evaluate(term);
-  const Contact contact = term.contacts().front();
+  const Contact contact = term.contacts(pair.particles).front();
   EXPECT_EQ(contact.state, ContactState::sticking);
   const Vec3 expected = -tangential_stiffness * evaluations * dt * slip;
   EXPECT_LT((contact.tangential_force - expected).norm(), 1e-12 * expected.norm());
@@ -134,7 +134,7 @@ TEST(Friction, SlidingContactSitsOnTheCoulombCap) {
   const double mu = 0.2;
   ContactForce term(frictional(mu));
   for (int k = 0; k < 50; ++k) (void)pair.evaluate(term);
-  const Contact contact = term.contacts().front();
+  const Contact contact = term.contacts(pair.particles).front();
   ASSERT_EQ(contact.state, ContactState::sliding);
   EXPECT_NEAR(contact.normal_force, stiffness * 0.01, 1e-10);
   EXPECT_NEAR(contact.tangential_force.norm(), mu * contact.normal_force, 1e-14 * mu * contact.normal_force);
@@ -156,7 +156,7 @@ TEST(Friction, RigidlyRotatedStickingContactKeepsItsForce) {
     ContactForce term(frictional(10.0));
     pair.particles.velocity[0] = stretch_slip;
     for (int k = 0; k < 10; ++k) (void)pair.evaluate(term);
-    const Vec3 initial_force = term.contacts().front().tangential_force;
+    const Vec3 initial_force = term.contacts(pair.particles).front().tangential_force;
     const Vec3 centre = 0.5 * (pair.particles.position[0] + pair.particles.position[1]);
     const Vec3 arm_i = pair.particles.position[0] - centre;
     const Vec3 arm_j = pair.particles.position[1] - centre;
@@ -175,7 +175,7 @@ TEST(Friction, RigidlyRotatedStickingContactKeepsItsForce) {
       EXPECT_LT(pair.slip().norm(), 1e-14);  // rounding of velocities ~ rate * 0.5 = 5
       (void)pair.evaluate(term);
     }
-    const Contact contact = term.contacts().front();
+    const Contact contact = term.contacts(pair.particles).front();
     EXPECT_EQ(contact.state, ContactState::sticking);
     EXPECT_NEAR(contact.tangential_force.norm(), initial_force.norm(), 1e-12 * initial_force.norm());
     return std::pair{initial_force, contact.tangential_force};
@@ -216,7 +216,7 @@ TEST(Friction, CriticalLoadSwitchesFrictionOnExactlyAboveTheThreshold) {
   EXPECT_EQ(switched_on.state, ContactState::sticking);
   EXPECT_LT((switched_on.tangential_force - fresh).norm(), 1e-14 * fresh.norm());
   for (int k = 0; k < 5; ++k) (void)above();
-  EXPECT_NEAR(term.contacts().front().tangential_force.norm(), 6.0 * fresh.norm(), 1e-12 * fresh.norm());
+  EXPECT_NEAR(term.contacts(pair.particles).front().tangential_force.norm(), 6.0 * fresh.norm(), 1e-12 * fresh.norm());
   below();
   const Contact& again = above();
   EXPECT_LT((again.tangential_force - fresh).norm(), 1e-14 * fresh.norm());
@@ -230,7 +230,7 @@ TEST(Friction, CapIsMuTimesTheLoadOrTheLoadAboveTheCriticalOne) {
     set_motion(pair);
     ContactForce term(frictional(0.5, 100.0, cap));
     for (int k = 0; k < 100; ++k) (void)pair.evaluate(term);
-    const Contact contact = term.contacts().front();
+    const Contact contact = term.contacts(pair.particles).front();
     EXPECT_EQ(contact.state, ContactState::sliding);
     EXPECT_NEAR(contact.normal_force, 300.0, 1e-9);
     return std::pair{contact.tangential_force.norm(), contact.normal_force};
@@ -248,7 +248,7 @@ TEST(Friction, TorquesHaveTheSpecsSignAndMagnitudeAndOpposeTheSlip) {
     const Vec3 slip = pair.slip();
     ContactForce term(frictional(1.0));
     for (int k = 0; k < 3; ++k) (void)pair.evaluate(term);
-    const Contact contact = term.contacts().front();
+    const Contact contact = term.contacts(pair.particles).front();
     ASSERT_EQ(contact.state, ContactState::sticking);
     const Vec3 f_t = contact.tangential_force;
     const Vec3 n = pair.n();
@@ -300,9 +300,9 @@ TEST(Friction, NewtonsThirdLawHoldsExactlyForTheTangentialForceThroughTheImage) 
     particles.clear_forces();
     term.add_forces(ForceContext{box, list.pairs(), dt}, particles);
   }
-  ASSERT_EQ(term.contacts().size(), 1u);
-  EXPECT_EQ(term.contacts()[0].separation.image[1], -1);
-  EXPECT_GT(term.contacts()[0].tangential_force.norm(), 0.0);
+  ASSERT_EQ(term.contacts(particles).size(), 1u);
+  EXPECT_EQ(term.contacts(particles)[0].separation.image[1], -1);
+  EXPECT_GT(term.contacts(particles)[0].tangential_force.norm(), 0.0);
   for (int c = 0; c < 3; ++c) EXPECT_EQ(particles.force[0][c], -particles.force[1][c]);
 }
 
@@ -318,7 +318,7 @@ TEST(Friction, ContactStressIncludesTheTangentialForce) {
   const Mat3 outer = r * pair.particles.force[0].transpose();
   const Mat3 expected = 0.5 * (outer + outer.transpose()) / pair.box.volume();
   EXPECT_LT((stress.contact - expected).norm(), 1e-12 * expected.norm());
-  const Mat3 tangential = r * term.contacts().front().tangential_force.transpose() / pair.box.volume();
+  const Mat3 tangential = r * term.contacts(pair.particles).front().tangential_force.transpose() / pair.box.volume();
   EXPECT_GT(tangential.norm(), 1e-2 * expected.norm());  // the tangential part matters here
 }
 

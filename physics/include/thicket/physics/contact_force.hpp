@@ -42,6 +42,17 @@ struct Contact {
   ContactState state = ContactState::frictionless;
 };
 
+// What the force loop keeps of a contact, 16 bytes (a whole Contact is 120, and at 1e5+
+// spheres the step is bound by memory traffic): the pair's slot in the neighbour list, the
+// normal force (it depends on the half-step velocity, so it cannot be recomputed later) and
+// the state. The branch vector, overlap and tangential force follow from the positions, the
+// pair list and the spring slot, none of which change before the next add_forces.
+struct TouchingPair {
+  std::uint32_t slot = 0;
+  ContactState state = ContactState::frictionless;
+  double normal_force = 0.0;
+};
+
 // Hookean contact with an optional normal dashpot and Coulomb friction through a tangential
 // spring with history (docs/physics.md, "Contacts"), with n = r_ij/|r_ij| (from i to j),
 // v_ij = v_i - v_j (j's Lees-Edwards image velocity), forces on i:
@@ -66,7 +77,7 @@ class ContactForce final : public ForceTerm {
   // F_ij the force i exerts on j.
   void add_stress(const ForceContext& context, const ParticleSystem& particles,
                   StressParts& stress) const override;
-  void describe_contacts(std::vector<ContactRecord>& contacts) const override;
+  void describe_contacts(const ParticleSystem& particles, std::vector<ContactRecord>& contacts) const override;
   void check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const override;
   void release_pairs(const ForceContext& context, const ParticleSystem& particles) override;
   [[nodiscard]] std::vector<TangentialSpring> tangential_springs(const ParticleSystem& particles) const override;
@@ -76,18 +87,22 @@ class ContactForce final : public ForceTerm {
   void restore_springs(std::span<const TangentialSpring> springs);
 
   [[nodiscard]] const ContactParameters& parameters() const { return parameters_; }
-  // The contacts of the last add_forces in pair order.
-  [[nodiscard]] std::vector<Contact> contacts() const;
+  // The contacts of the last add_forces in pair order, for the particles it was given.
+  [[nodiscard]] std::vector<Contact> contacts(const ParticleSystem& particles) const;
   [[nodiscard]] bool frictional() const { return parameters_.friction > 0.0; }
 
  private:
   // The contacts of pairs [begin, end), adding forces and torques into `force` and `torque`
   // (one thread's share).
   void add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin, std::size_t end,
-                 Vec3* force, Vec3* torque, std::vector<Contact>& contacts);
-  // Steps (1)-(4) of the tangential spring of the contact in slot `slot`, adding its torques.
-  void apply_friction(const ForceContext& context, const ParticleSystem& particles, std::size_t slot,
-                      const Vec3& n, const Vec3& v_ij, Vec3* torque, Contact& contact);
+                 Vec3* force, Vec3* torque, std::vector<TouchingPair>& touching, std::optional<std::size_t>& deepest);
+  // Steps (1)-(4) of the tangential spring of the contact in slot `slot` (pair i, j), adding
+  // its torques; returns the tangential force on i and sets the contact's state.
+  Vec3 apply_friction(const ForceContext& context, const ParticleSystem& particles, std::size_t slot,
+                      std::uint32_t i, std::uint32_t j, const Vec3& n, const Vec3& v_ij, double normal_force,
+                      Vec3* torque, ContactState& state);
+  // The whole record of one kept contact.
+  [[nodiscard]] Contact expand(const TouchingPair& touching, const ParticleSystem& particles) const;
   // Makes the per-pair springs match context.pairs: after a rebuild (or a restore) they are
   // found again, by particle ids, in the springs release_pairs (or restore_springs) kept.
   void attach_springs(const ForceContext& context, const ParticleSystem& particles);
@@ -95,10 +110,11 @@ class ContactForce final : public ForceTerm {
   ContactParameters parameters_;
   double tangential_stiffness_;  // k_t
   // The contacts found by each thread at the last add_forces; thread order is pair order.
-  std::vector<ThreadLocal<std::vector<Contact>>> contacts_;
+  std::vector<ThreadLocal<std::vector<TouchingPair>>> contacts_;
   // Per thread, the contact with the largest overlap relative to its smaller diameter, for the
-  // guard (an index into that thread's contacts), and that fraction.
-  std::vector<std::optional<std::size_t>> deepest_;
+  // guard (an index into that thread's contacts).
+  std::vector<ThreadLocal<std::optional<std::size_t>>> deepest_;
+  PairFrame frame_;  // the frame of the last add_forces
   // The tangential springs, one slot per listed pair (frictional terms only): the stretch and
   // whether it is nonzero, so that a pair that stops touching is reset only once.
   std::vector<Vec3> stretch_;

@@ -67,7 +67,10 @@ class ForceTerm {
     (void)particles;
   }
   // Appends the contact records of the last add_forces (the term that owns contacts); changes nothing.
-  virtual void describe_contacts(std::vector<ContactRecord>& contacts) const { (void)contacts; }
+  virtual void describe_contacts(const ParticleSystem& particles, std::vector<ContactRecord>& contacts) const {
+    (void)particles;
+    (void)contacts;
+  }
   // Adds this term's share to the records the terms appended (e.g. the lubrication part of the
   // normal force). Called after every term's describe_contacts, so the order of the terms does
   // not matter; changes nothing.
