@@ -30,15 +30,18 @@ void ContactForce::restore_springs(std::span<const TangentialSpring> springs) {
   springs_detached_ = true;
 }
 
+void ContactForce::keep_held_springs(std::span<const NeighbourPair> pairs, const ParticleSystem& particles,
+                                     ContactHistory& into) const {
+  into.begin();
+  for (std::size_t p = 0; p < pairs.size() && p < stretch_.size(); ++p) {
+    if (spring_held_[p]) into.keep(particles.id[pairs[p].i], particles.id[pairs[p].j], stretch_[p]);
+  }
+  into.end();
+}
+
 void ContactForce::release_pairs(const ForceContext& context, const ParticleSystem& particles) {
   if (!frictional() || springs_detached_) return;
-  detached_.begin();
-  for (std::size_t p = 0; p < context.pairs.size() && p < stretch_.size(); ++p) {
-    if (!spring_held_[p]) continue;
-    const NeighbourPair& pair = context.pairs[p];
-    detached_.keep(particles.id[pair.i], particles.id[pair.j], stretch_[p]);
-  }
-  detached_.end();
+  keep_held_springs(context.pairs, particles, detached_);
   springs_detached_ = true;
 }
 
@@ -64,8 +67,6 @@ void ContactForce::attach_springs(const ForceContext& context, const ParticleSys
       }
     }
   }
-  detached_.begin();
-  detached_.end();
   springs_detached_ = false;
   slot_pairs_ = context.pairs;
   slot_generation_ = context.pair_generation;
@@ -107,11 +108,10 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
   double deepest_fraction = 0.0;
   for (std::size_t p = begin; p < end; ++p) {
     const NeighbourPair& pair = pairs[p];
-    const Vec3& x_i = position[pair.i];
-    const Vec3& x_j = position[pair.j];
-    const double rx = x_j.x() - x_i.x() + (pair.image[0] * frame.size.x() + pair.image[1] * frame.layer_shift);
-    const double ry = x_j.y() - x_i.y() + pair.image[1] * frame.size.y();
-    const double rz = x_j.z() - x_i.z() + pair.image[2] * frame.size.z();
+    const Vec3 branch = frame.separation(position[pair.i], position[pair.j], pair.image);
+    const double rx = branch.x();
+    const double ry = branch.y();
+    const double rz = branch.z();
     const double distance_sq = rx * rx + ry * ry + rz * rz;
     const double a_i = radius[pair.i];
     const double a_j = radius[pair.j];
@@ -128,10 +128,7 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
     const double inverse = 1.0 / distance;
     const Vec3 n(rx * inverse, ry * inverse, rz * inverse);
     const double overlap = touching_distance - distance;
-    // v_ij = v_i - v_j(image).
-    const Vec3& v_i = velocity[pair.i];
-    const Vec3& v_j = velocity[pair.j];
-    const Vec3 v_ij(v_i.x() - v_j.x() - pair.image[1] * frame.layer_velocity, v_i.y() - v_j.y(), v_i.z() - v_j.z());
+    const Vec3 v_ij = frame.relative_velocity(velocity[pair.i], velocity[pair.j], pair.image);
     const double normal_force =
         stiffness * overlap + damping * (v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z());
 
@@ -262,12 +259,8 @@ Contact ContactForce::expand(const TouchingPair& touching, const ParticleSystem&
   Contact contact;
   contact.i = pair.i;
   contact.j = pair.j;
-  // The same sum as in add_range, so the branch is the one the force used, bit for bit.
-  const Vec3& x_i = particles.position[pair.i];
-  const Vec3& x_j = particles.position[pair.j];
-  contact.separation.branch =
-      Vec3(x_j.x() - x_i.x() + (pair.image[0] * frame_.size.x() + pair.image[1] * frame_.layer_shift),
-           x_j.y() - x_i.y() + pair.image[1] * frame_.size.y(), x_j.z() - x_i.z() + pair.image[2] * frame_.size.z());
+  // The same function of the same positions as in add_range: the branch the force used, bit for bit.
+  contact.separation.branch = frame_.separation(particles.position[pair.i], particles.position[pair.j], pair.image);
   contact.separation.image = {pair.image[0], pair.image[1], pair.image[2]};
   contact.overlap = particles.radius[pair.i] + particles.radius[pair.j] - std::sqrt(contact.separation.branch.squaredNorm());
   contact.normal_force = touching.normal_force;
@@ -292,18 +285,9 @@ std::vector<Contact> ContactForce::contacts(const ParticleSystem& particles) con
 std::vector<TangentialSpring> ContactForce::tangential_springs(const ParticleSystem& particles) const {
   if (!frictional()) return {};
   if (springs_detached_) return {detached_.springs().begin(), detached_.springs().end()};
-  std::vector<TangentialSpring> springs;
-  for (std::size_t p = 0; p < slot_pairs_.size() && p < stretch_.size(); ++p) {
-    if (!spring_held_[p]) continue;
-    const std::uint64_t id_i = particles.id[slot_pairs_[p].i];
-    const std::uint64_t id_j = particles.id[slot_pairs_[p].j];
-    springs.push_back(id_i < id_j ? TangentialSpring{id_i, id_j, stretch_[p]}
-                                  : TangentialSpring{id_j, id_i, Vec3(-stretch_[p])});
-  }
-  std::sort(springs.begin(), springs.end(), [](const TangentialSpring& a, const TangentialSpring& b) {
-    return a.id_i < b.id_i || (a.id_i == b.id_i && a.id_j < b.id_j);
-  });
-  return springs;
+  ContactHistory held;  // the canonical form and order the history gives them
+  keep_held_springs(slot_pairs_, particles, held);
+  return {held.springs().begin(), held.springs().end()};
 }
 
 void ContactForce::add_stress(const ForceContext& context, const ParticleSystem& particles,

@@ -52,16 +52,14 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
   check_state();
 }
 
-ForceContext DemModule::force_context() const {
+ForceContext DemModule::force_context() {
   ForceContext context{box_, neighbours_ ? neighbours_->pairs() : std::span<const NeighbourPair>{},
                        integrator_.timestep()};
   if (neighbours_) {
     context.frame = neighbours_->frame(box_);
     context.pair_generation = neighbours_->builds();
   }
-  // The module's buffers are const here only because the context is built in const methods
-  // (snapshots), which never add forces.
-  context.buffers = const_cast<PairForceBuffers*>(&buffers_);
+  context.buffers = &buffers_;
   return context;
 }
 

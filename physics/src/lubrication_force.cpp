@@ -47,12 +47,10 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
     const double touching = a_i + a_j;
     const double mean_radius = 0.5 * touching;
     const double reach = touching + gap_max * mean_radius;
-    // Written out in scalars, as in ContactForce::add_range.
-    const Vec3& x_i = position[pair.i];
-    const Vec3& x_j = position[pair.j];
-    const double rx = x_j.x() - x_i.x() + (pair.image[0] * frame.size.x() + pair.image[1] * frame.layer_shift);
-    const double ry = x_j.y() - x_i.y() + pair.image[1] * frame.size.y();
-    const double rz = x_j.z() - x_i.z() + pair.image[2] * frame.size.z();
+    const Vec3 branch = frame.separation(position[pair.i], position[pair.j], pair.image);
+    const double rx = branch.x();
+    const double ry = branch.y();
+    const double rz = branch.z();
     const double distance_sq = rx * rx + ry * ry + rz * rz;
     if (distance_sq >= reach * reach) continue;  // h >= h_max: cut to zero, no shift
 
@@ -61,9 +59,7 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
     const Vec3 n(rx * inverse, ry * inverse, rz * inverse);
     const double effective_gap = std::max(distance - touching, gap_min * mean_radius);
     // v_ij = v_i - v_j(image): the Lees-Edwards image velocity included.
-    const Vec3& v_i = velocity[pair.i];
-    const Vec3& v_j = velocity[pair.j];
-    const Vec3 v_ij(v_i.x() - v_j.x() - pair.image[1] * frame.layer_velocity, v_i.y() - v_j.y(), v_i.z() - v_j.z());
+    const Vec3 v_ij = frame.relative_velocity(velocity[pair.i], velocity[pair.j], pair.image);
     const double approach = v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z();
 
     Vec3 force_on_i;
@@ -99,7 +95,7 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
     f_j.z() -= force_on_i.z();
 
     // "Touching" by the test ContactForce uses, so the records of the same pairs are annotated.
-    lubricated.push_back({pair.i, pair.j, Vec3(rx, ry, rz), force_on_i, distance_sq < touching * touching});
+    lubricated.push_back({pair.i, pair.j, branch, force_on_i, distance_sq < touching * touching});
   }
 }
 

@@ -94,7 +94,7 @@ TEST(NeighbourList, ListsEachPairWithTheImageThatGivesItsMinimumImageSeparation)
   list.build(cloud.positions, cloud.radii, box);
   const PairFrame frame = list.frame(box);
   for (const NeighbourPair& pair : list.pairs()) {
-    const Vec3 through_frame = cloud.positions[pair.j] - cloud.positions[pair.i] + frame.shift(pair.image);
+    const Vec3 through_frame = frame.separation(cloud.positions[pair.i], cloud.positions[pair.j], pair.image);
     const MinimumImage expected = box.minimum_image(cloud.positions[pair.i], cloud.positions[pair.j]);
     // The same sum in another order: equal to the rounding of adding a box length (~12 ulp(1)).
     EXPECT_LT((through_frame - expected.branch).norm(), 1e-14);

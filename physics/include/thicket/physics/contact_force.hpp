@@ -101,6 +101,10 @@ class ContactForce final : public ForceTerm {
   Vec3 apply_friction(const ForceContext& context, const ParticleSystem& particles, std::size_t slot,
                       std::uint32_t i, std::uint32_t j, const Vec3& n, const Vec3& v_ij, double normal_force,
                       Vec3* torque, ContactState& state);
+  // Keys the nonzero springs of the slots of `pairs` by particle ids, into `into` (replacing
+  // what it held).
+  void keep_held_springs(std::span<const NeighbourPair> pairs, const ParticleSystem& particles,
+                         ContactHistory& into) const;
   // The whole record of one kept contact.
   [[nodiscard]] Contact expand(const TouchingPair& touching, const ParticleSystem& particles) const;
   // Makes the per-pair springs match context.pairs: after a rebuild (or a restore) they are

@@ -69,7 +69,7 @@ class DemModule final : public PhysicsModule {
   void wrap_into_box(ParticleSystem& particles) const;
   void evaluate_forces(bool advance_history = true);
   void check_state() const;
-  [[nodiscard]] ForceContext force_context() const;
+  [[nodiscard]] ForceContext force_context();
 
   ParticleSystem particles_;
   LeesEdwardsBox box_;

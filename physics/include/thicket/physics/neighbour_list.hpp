@@ -10,7 +10,7 @@
 namespace thicket::physics {
 
 // A candidate pair, i < j (indices into the particle arrays), and the periodic image of j it
-// was listed through: r_ij = x_j - x_i + PairFrame::shift(image).
+// was listed through: r_ij = PairFrame::separation(x_i, x_j, image).
 struct NeighbourPair {
   std::uint32_t i = 0;
   std::uint32_t j = 0;
@@ -32,12 +32,17 @@ struct PairFrame {
   [[nodiscard]] static PairFrame wrapped(const LeesEdwardsBox& box) {
     return {box.size(), box.offset(), box.image_velocity().x()};
   }
-  [[nodiscard]] Vec3 shift(const std::array<std::int8_t, 3>& image) const {
-    return {image[0] * size.x() + image[1] * layer_shift, image[1] * size.y(), image[2] * size.z()};
+  // r_ij = x_j - x_i + (n_x L_x + n_y layer_shift, n_y L_y, n_z L_z), n = image. Written out
+  // per component: the pair loops call it for every listed pair, and Eigen's 2-wide packets
+  // cost shuffles on 3-vectors.
+  [[nodiscard]] Vec3 separation(const Vec3& x_i, const Vec3& x_j, const std::array<std::int8_t, 3>& image) const {
+    return {x_j.x() - x_i.x() + (image[0] * size.x() + image[1] * layer_shift),
+            x_j.y() - x_i.y() + image[1] * size.y(), x_j.z() - x_i.z() + image[2] * size.z()};
   }
-  // v_j(image) - v_j: the image's extra velocity, along x only.
-  [[nodiscard]] double velocity_x(const std::array<std::int8_t, 3>& image) const {
-    return image[1] * layer_velocity;
+  // v_ij = v_i - v_j(image): the image above moves by layer_velocity in x.
+  [[nodiscard]] Vec3 relative_velocity(const Vec3& v_i, const Vec3& v_j,
+                                       const std::array<std::int8_t, 3>& image) const {
+    return {v_i.x() - v_j.x() - image[1] * layer_velocity, v_i.y() - v_j.y(), v_i.z() - v_j.z()};
   }
 };
 
