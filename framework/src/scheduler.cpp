@@ -15,12 +15,20 @@ Scheduler::Scheduler(PhysicsModule& physics, std::vector<ScheduledObserver> obse
 RunOutcome Scheduler::run(const RunInfo& info, RunLength length, ProgressReporter* progress) {
   using clock_type = std::chrono::steady_clock;
   const auto started = clock_type::now();
-  const StepRate rate{physics_.timestep(), physics_.shear_rate() * physics_.timestep()};
+  const auto rate_now = [this] { return StepRate{physics_.timestep(), physics_.shear_rate() * physics_.timestep()}; };
 
   const std::int64_t start_step = physics_.clock().step;
-  const std::int64_t total_steps =
-      length.steps >= 0 ? length.steps : first_step_reaching(length.strain, rate);
-  const std::int64_t end_step = start_step + total_steps;
+  const double start_strain = physics_.clock().strain;
+  // Steps left: a step count is exact; a strain is re-planned at the current step size, which
+  // an adaptive module may change between chunks (PhysicsModule::advance).
+  const auto steps_left = [&](const Clock& now, const StepRate& rate) {
+    return length.steps >= 0 ? start_step + length.steps - now.step : steps_to_strain(length.strain, now, rate);
+  };
+  const auto fraction_done = [&](const Clock& now) {
+    if (length.steps >= 0) return static_cast<double>(now.step - start_step) / static_cast<double>(std::max<std::int64_t>(length.steps, 1));
+    const double span = length.strain - start_strain;
+    return span > 0.0 ? (now.strain - start_strain) / span : 1.0;
+  };
 
   for (auto& scheduled : observers_) {
     scheduled.observer->begin_run(info, observer_root_.group(scheduled.name));
@@ -32,48 +40,50 @@ RunOutcome Scheduler::run(const RunInfo& info, RunLength length, ProgressReporte
   // moves smoothly. Chunking never changes the trajectory: advance(a + b) == advance(a), advance(b).
   std::int64_t chunk = 16;
   try {
-    while (physics_.clock().step < end_step) {
+    for (;;) {
       const Clock& now = physics_.clock();
-      std::int64_t steps = end_step - now.step;
+      // Every step of the chunk has this size, so the events are planned and checked with it.
+      const StepRate rate = rate_now();
+      std::int64_t steps = steps_left(now, rate);
+      if (steps <= 0) break;
       for (const auto& scheduled : observers_) {
         steps = std::min(steps, scheduled.trigger->steps_until_next(now, rate));
       }
-      const bool event_possible = steps <= chunk;
       steps = std::min(steps, chunk);
 
       const auto before = clock_type::now();
-      physics_.advance(steps);
+      const std::int64_t taken = physics_.advance(steps);
       const double seconds = std::chrono::duration<double>(clock_type::now() - before).count();
-      if (seconds < 0.1 && steps == chunk) chunk *= 2;
+      if (seconds < 0.1 && taken == chunk) chunk *= 2;
       if (seconds > 0.5 && chunk > 1) chunk /= 2;
 
       const Clock& after = physics_.clock();
-      if (event_possible) {
-        Needs needs;
-        std::vector<ScheduledObserver*> due;
-        for (auto& scheduled : observers_) {
-          if (scheduled.trigger->fires(after, rate)) {
-            due.push_back(&scheduled);
-            needs |= scheduled.observer->needs();
-          }
-        }
-        if (!due.empty()) {
-          const SnapshotView& snapshot = physics_.snapshot(needs);
-          for (ScheduledObserver* scheduled : due) {
-            Sink& sink = observer_root_.group(scheduled->name);
-            // The clock axes last: after a kill mid-event they are the shortest series, so their
-            // length counts the complete observations (docs/output-format.md, "Durability").
-            scheduled->observer->observe(snapshot, sink);
-            sink.append("strain", after.strain);
-            sink.append("step", static_cast<double>(after.step));
-            sink.append("time", after.time);
-          }
-          flush_();
-          ++outcome.events;
+      // A trigger fires only at the clock it planned, so asking at every stop (also an early
+      // one, at a time-step change) finds exactly the due observers.
+      Needs needs;
+      std::vector<ScheduledObserver*> due;
+      for (auto& scheduled : observers_) {
+        if (scheduled.trigger->fires(after, rate)) {
+          due.push_back(&scheduled);
+          needs |= scheduled.observer->needs();
         }
       }
+      if (!due.empty()) {
+        const SnapshotView& snapshot = physics_.snapshot(needs);
+        for (ScheduledObserver* scheduled : due) {
+          Sink& sink = observer_root_.group(scheduled->name);
+          // The clock axes last: after a kill mid-event they are the shortest series, so their
+          // length counts the complete observations (docs/output-format.md, "Durability").
+          scheduled->observer->observe(snapshot, sink);
+          sink.append("strain", after.strain);
+          sink.append("step", static_cast<double>(after.step));
+          sink.append("time", after.time);
+        }
+        flush_();
+        ++outcome.events;
+      }
       if (progress != nullptr) {
-        progress->update(after, static_cast<double>(after.step - start_step) / static_cast<double>(std::max<std::int64_t>(total_steps, 1)));
+        progress->update(after, fraction_done(after));
       }
     }
     outcome.completed = true;

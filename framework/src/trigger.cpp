@@ -143,8 +143,14 @@ TriggerPtr all_of(std::vector<TriggerPtr> triggers) { return std::make_unique<Al
 TriggerPtr any_of(std::vector<TriggerPtr> triggers) { return std::make_unique<AnyOf>(std::move(triggers)); }
 
 std::int64_t first_step_reaching(double strain, const StepRate& rate) {
+  return steps_to_strain(strain, Clock{}, rate);
+}
+
+std::int64_t steps_to_strain(double strain, const Clock& clock, const StepRate& rate) {
   if (rate.strain_per_step <= 0.0) return Trigger::never;
-  return static_cast<std::int64_t>(std::ceil(strain / rate.strain_per_step - step_tolerance));
+  const auto steps =
+      static_cast<std::int64_t>(std::ceil((strain - clock.strain) / rate.strain_per_step - step_tolerance));
+  return std::max<std::int64_t>(steps, 0);
 }
 
 }  // namespace thicket

@@ -1,5 +1,6 @@
 #include "thicket/physics/blow_up_guard.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -15,18 +16,15 @@ void BlowUpGuard::fail(const std::string& what) const {
   throw SimulationError(message.str());
 }
 
-void BlowUpGuard::check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
-                                  int threads) const {
-  // A cheap pass first (no branch per particle): it is false for a NaN or infinite value (the
-  // sums and comparisons propagate them) and for a step beyond the bound. Only then the exact
-  // pass below looks for the particle to name.
-  const double max_fraction_sq = bounds_.max_step_fraction * bounds_.max_step_fraction;
+double largest_step_fraction(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt, int threads) {
+  // No branch per particle: a NaN or infinite value turns `poison` into a NaN (0 * inf is NaN).
   const double gdot = flow.shear_rate;
   const double dt_sq = dt * dt;
-  bool within = true;
+  double largest_fraction_sq = 0.0;
+  double poison = 0.0;
   const std::size_t n = particles.size();
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(&& : within) \
-    if (n >= min_particles_per_parallel_loop)
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(max : largest_fraction_sq) \
+    reduction(+ : poison) if (n >= min_particles_per_parallel_loop)
   for (std::size_t k = 0; k < n; ++k) {
     const Vec3& x = particles.position[k];
     const Vec3& v = particles.velocity[k];
@@ -34,10 +32,19 @@ void BlowUpGuard::check_particles(const ParticleSystem& particles, const SimpleS
     const double cx = v.x() - gdot * x.y();
     const double step_sq = (cx * cx + v.y() * v.y() + v.z() * v.z()) * dt_sq;
     const double d = 2.0 * particles.radius[k];
-    const double finite = (x.x() + x.y() + x.z()) * 0.0 + (w.x() + w.y() + w.z()) * 0.0;
-    within = within && (step_sq + finite <= max_fraction_sq * d * d);
+    poison += (x.x() + x.y() + x.z() + v.x() + v.y() + v.z() + w.x() + w.y() + w.z()) * 0.0;
+    largest_fraction_sq = std::max(largest_fraction_sq, step_sq / (d * d));
   }
-  if (within) return;
+  return std::sqrt(largest_fraction_sq) + poison;
+}
+
+double BlowUpGuard::check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
+                                    int threads) const {
+  // The cheap pass first; only a state beyond the bound (or not finite) is searched again
+  // below for the particle to name.
+  const double largest = largest_step_fraction(particles, flow, dt, threads);
+  if (largest <= bounds_.max_step_fraction) return largest;
+  const double max_fraction_sq = bounds_.max_step_fraction * bounds_.max_step_fraction;
   for (std::size_t k = 0; k < particles.size(); ++k) {
     const Vec3& x = particles.position[k];
     const Vec3& v = particles.velocity[k];
@@ -58,6 +65,8 @@ void BlowUpGuard::check_particles(const ParticleSystem& particles, const SimpleS
       fail(what.str());
     }
   }
+  // The cheap pass and the exact one disagree only by round-off at the bound.
+  return largest;
 }
 
 void BlowUpGuard::check_overlap(std::uint64_t id_i, std::uint64_t id_j, double overlap,

@@ -249,16 +249,26 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
   }
   for (const Timescale& scale : scales) facts.emplace_back(scale.key, number(scale.value) + " (" + scale.name + ")");
   facts.emplace_back("timestep", number(choice.timestep));
-  facts.emplace_back("timestep_rule", choice.automatic ? "auto: safety " + number(integrator.real("safety")) +
-                                                             " x " + number(choice.limiting_fraction) + " x the " +
-                                                             choice.limiting_scale
-                                                       : "fixed");
+  const bool adaptive = choice.automatic && integrator.boolean("adapt");
+  const AdaptiveTimestepSettings adaptive_settings{.ceiling = choice.timestep};
+  facts.emplace_back("timestep_rule",
+                     choice.automatic ? "auto: safety " + number(integrator.real("safety")) + " x " +
+                                            number(choice.limiting_fraction) + " x the " + choice.limiting_scale +
+                                            (adaptive ? "; adapting: halved while a particle moves more than " +
+                                                            number(adaptive_settings.target_step_fraction) +
+                                                            " of its diameter per step relative to the flow, down "
+                                                            "to 2^-" +
+                                                            std::to_string(adaptive_settings.max_halvings) +
+                                                            " of it"
+                                                      : "")
+                                      : "fixed");
   if (choice.stable_limit) {
     facts.emplace_back("timestep_limit", number(*choice.stable_limit) + " (" + choice.stable_limit_scale + ")");
   }
 
   DemOptions options;
   options.timestep = choice.timestep;
+  if (adaptive) options.adaptive = adaptive_settings;
   options.fluid_viscosity = viscosity;
   options.threads = static_cast<int>(integrator.integer("threads"));
   options.neighbour_skin = integrator.real("neighbour_skin");

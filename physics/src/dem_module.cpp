@@ -28,6 +28,12 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
       buffers_(options.threads),
       integrator_(options.timestep, options.threads),
       options_(std::move(options)) {
+  if (options_.adaptive) {
+    if (options_.adaptive->ceiling != options_.timestep) {
+      throw std::invalid_argument("DemModule: the adaptive step's ceiling must be the initial time step");
+    }
+    adaptive_.emplace(*options_.adaptive);
+  }
   wrap_into_box(particles_);
   // The one place that decides whether a fluid is modelled: any hydrodynamic term says so.
   for (const auto& term : terms_) {
@@ -49,6 +55,12 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
   }
   // Forces for the first half kick: no step has been taken, so no history is advanced.
   evaluate_forces(/*advance_history=*/false);
+  if (adaptive_) {
+    // A start that already moves too fast (a restart, given velocities) takes the smaller
+    // step from the first step on, instead of failing the check below.
+    const double fraction = largest_step_fraction(particles_, box_.flow(), integrator_.timestep(), options_.threads);
+    if (adaptive_->update(fraction, clock_)) integrator_.set_timestep(adaptive_->timestep());
+  }
   check_state();
 }
 
@@ -84,10 +96,11 @@ void DemModule::evaluate_forces(bool advance_history) {
   if (threaded) buffers_.add_into(particles_);
 }
 
-void DemModule::check_state() const {
+double DemModule::check_state() const {
   const BlowUpGuard guard(options_.bounds, clock_);
-  guard.check_particles(particles_, box_.flow(), integrator_.timestep(), options_.threads);
+  const double step_fraction = guard.check_particles(particles_, box_.flow(), integrator_.timestep(), options_.threads);
   for (const auto& term : terms_) term->check_bounds(guard, particles_);
+  return step_fraction;
 }
 
 void DemModule::step() {
@@ -108,14 +121,28 @@ void DemModule::step() {
 
   ++clock_.step;
   // From the step count, not summed, so the clock does not drift over millions of steps.
-  clock_.time = static_cast<double>(clock_.step) * integrator_.timestep();
+  clock_.time = time_base_ + static_cast<double>(clock_.step - step_base_) * integrator_.timestep();
   clock_.strain = box_.shear_rate() * clock_.time;
-  check_state();
+  last_step_fraction_ = check_state();
 }
 
-void DemModule::advance(std::int64_t steps) {
+std::int64_t DemModule::advance(std::int64_t steps) {
   if (steps < 0) throw std::invalid_argument("DemModule::advance: negative step count");
-  for (std::int64_t s = 0; s < steps; ++s) step();
+  for (std::int64_t s = 0; s < steps; ++s) {
+    step();
+    if (adaptive_ && adaptive_->update(last_step_fraction_, clock_)) {
+      integrator_.set_timestep(adaptive_->timestep());
+      step_base_ = clock_.step;
+      time_base_ = clock_.time;
+      return s + 1;
+    }
+  }
+  return steps;
+}
+
+std::span<const TimestepChange> DemModule::timestep_changes() const {
+  if (!adaptive_) return {};
+  return adaptive_->changes();
 }
 
 const SnapshotView& DemModule::snapshot(Needs needs) {
@@ -174,6 +201,7 @@ void DemModule::write_state(Sink& group) const {
     springs.insert(springs.end(), held.begin(), held.end());
   }
   write_final_state(group, wrapped_particles(), box_, clock_, springs);
+  if (adaptive_) write_timestep_changes(group.group("timestep_changes"), adaptive_->changes());
 }
 
 std::vector<std::pair<std::string, std::string>> DemModule::facts() const {
@@ -194,6 +222,18 @@ std::vector<std::pair<std::string, std::string>> DemModule::facts() const {
     facts.emplace_back("neighbour_list", list.str());
   } else {
     facts.emplace_back("neighbour_list", "none (no pair term)");
+  }
+  if (adaptive_) {
+    const auto& changes = adaptive_->changes();
+    std::ostringstream adapted;
+    adapted << changes.size() << " changes";
+    if (!changes.empty()) {
+      const auto smallest = std::min_element(changes.begin(), changes.end(),
+                                             [](const TimestepChange& a, const TimestepChange& b) { return a.to < b.to; });
+      adapted << " (smallest " << smallest->to << " from step " << smallest->clock.step << "; now "
+              << integrator_.timestep() << ")";
+    }
+    facts.emplace_back("timestep_changes", adapted.str());
   }
   facts.emplace_back("threads", std::to_string(buffers_.threads()) +
                                     " (OpenMP; bitwise reproducible for a fixed thread count)");

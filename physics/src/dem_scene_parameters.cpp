@@ -120,11 +120,18 @@ std::vector<ParameterSpec> dem_scene_parameters() {
 
   auto integrator = std::make_shared<ParameterSchema>("integrator", "velocity Verlet");
   integrator->add(above(declare("timestep", ParameterType::real_or_auto,
-                                "time step; auto = safety * min(t_c/50, 0.1 tau_drag, 0.1 tau_v, 0.1 m_eff/gamma_n)", "auto"),
+                                "time step; auto = safety * min(t_c/50, 0.1 tau_drag, 0.1 tau_v, 0.1 m_eff/gamma_n), then adapted to the "
+                                "motion (integrator.adapt)",
+                                "auto"),
                         0.0, exclusive));
   integrator->add(below(above(declare("safety", ParameterType::real, "factor on the auto time step", "1"), 0.0,
                               exclusive),
                         1.0, inclusive));
+  integrator->add(declare("adapt", ParameterType::boolean,
+                          "with timestep auto: halve the step while a particle moves more than 1% of its diameter "
+                          "per step relative to the flow, double it back when the motion allows (at most down to "
+                          "1/1024 of the auto step; every change is recorded in the output)",
+                          "true"));
   integrator->add(declare("allow_unstable", ParameterType::boolean,
                           "accept a fixed timestep above the stability limit (t_c/10, 2 tau_drag, tau_v, 2 m_eff/gamma_n)", "false"));
   integrator->add(above(declare("threads", ParameterType::integer,

@@ -8,10 +8,15 @@
 namespace thicket::physics {
 
 VelocityVerlet::VelocityVerlet(double timestep, int threads) : dt_(timestep), threads_(threads) {
+  set_timestep(timestep);
+  if (threads < 1) throw std::invalid_argument("VelocityVerlet: at least one thread");
+}
+
+void VelocityVerlet::set_timestep(double timestep) {
   if (!(timestep > 0.0) || !std::isfinite(timestep)) {
     throw std::invalid_argument("VelocityVerlet: the time step must be positive and finite");
   }
-  if (threads < 1) throw std::invalid_argument("VelocityVerlet: at least one thread");
+  dt_ = timestep;
 }
 
 void VelocityVerlet::kick(ParticleSystem& particles) const {

@@ -27,7 +27,10 @@ class StillPhysics : public PhysicsModule {
   [[nodiscard]] double timestep() const override { return 1.0; }
   [[nodiscard]] double shear_rate() const override { return 0.0; }
   [[nodiscard]] std::size_t particle_count() const override { return particles_; }
-  void advance(std::int64_t steps) override { clock_.step += steps; }
+  std::int64_t advance(std::int64_t steps) override {
+    clock_.step += steps;
+    return steps;
+  }
   [[nodiscard]] const SnapshotView& snapshot(Needs needs) override {
     view_.provided = needs;
     return view_;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include "thicket/framework/memory_sink.hpp"
 #include "thicket/framework/simulation_error.hpp"
 
@@ -20,7 +22,7 @@ class CountingPhysics final : public PhysicsModule {
   double timestep() const override { return dt_; }
   double shear_rate() const override { return shear_rate_; }
   std::size_t particle_count() const override { return 2; }
-  void advance(std::int64_t steps) override {
+  std::int64_t advance(std::int64_t steps) override {
     for (std::int64_t s = 0; s < steps; ++s) {
       if (clock_.step == fail_at) throw SimulationError("particle 1 at step " + std::to_string(clock_.step));
       ++clock_.step;
@@ -28,6 +30,7 @@ class CountingPhysics final : public PhysicsModule {
       clock_.strain = clock_.time * shear_rate_;
     }
     advances.push_back(steps);
+    return steps;
   }
   const SnapshotView& snapshot(Needs needs) override {
     view_.clock = clock_;
@@ -129,6 +132,84 @@ TEST(Scheduler, ABlowUpIsCaughtAndEverythingBeforeItKept) {
   scheduler.finish(summary);
   EXPECT_TRUE(std::holds_alternative<std::int64_t>(f.root.child("a").attribute("ended")));
   EXPECT_EQ(std::get<std::int64_t>(summary.entries().at("b.observations")), 2);
+}
+
+// A module whose step size follows a schedule, stopping early at each change as an adaptive
+// module does (PhysicsModule::advance).
+class ScheduledStepPhysics final : public PhysicsModule {
+ public:
+  explicit ScheduledStepPhysics(std::function<double(std::int64_t)> dt_of_step) : dt_of_step_(std::move(dt_of_step)) {
+    dt_ = dt_of_step_(0);
+  }
+  const Clock& clock() const override { return clock_; }
+  double timestep() const override { return dt_; }
+  double shear_rate() const override { return 1.0; }
+  std::size_t particle_count() const override { return 0; }
+  std::int64_t advance(std::int64_t steps) override {
+    for (std::int64_t s = 0; s < steps; ++s) {
+      ++clock_.step;
+      clock_.time += dt_;
+      clock_.strain = clock_.time;
+      const double next = dt_of_step_(clock_.step);
+      if (next != dt_) {
+        dt_ = next;
+        return s + 1;
+      }
+    }
+    return steps;
+  }
+  const SnapshotView& snapshot(Needs needs) override {
+    view_.clock = clock_;
+    view_.provided = needs;
+    return view_;
+  }
+  void write_state(Sink&) const override {}
+  std::vector<std::pair<std::string, std::string>> facts() const override { return {}; }
+
+ private:
+  std::function<double(std::int64_t)> dt_of_step_;
+  double dt_ = 0.0;
+  Clock clock_;
+  SnapshotView view_;
+};
+
+TEST(Scheduler, StrainEventsAndTheEndFollowAChangingStepSize) {
+  // Halved at step 10, then from step 40 (exactly at strain 0.25, an event) four times larger,
+  // then back to the first size: events must fire once each, at the first step on or after
+  // each multiple of 0.25, and the run must end at the first step reaching strain 1.
+  const auto dt_of_step = [](std::int64_t step) {
+    if (step < 10) return 0.01;
+    if (step < 40) return 0.005;
+    if (step < 55) return 0.02;
+    return 0.01;
+  };
+  // The expected steps by walking the same schedule independently.
+  std::vector<std::int64_t> expected;
+  double strain = 0.0;
+  std::int64_t step = 0, end_step = -1;
+  double next_event = 0.25;
+  while (end_step < 0) {
+    strain += dt_of_step(step);
+    ++step;
+    if (strain >= next_event - 1e-9) {
+      expected.push_back(step);
+      next_event += 0.25;
+    }
+    if (strain >= 1.0 - 1e-9) end_step = step;
+  }
+  ASSERT_EQ(expected.size(), 4u);
+
+  ScheduledStepPhysics physics(dt_of_step);
+  MemorySink root;
+  std::vector<std::int64_t> seen;
+  std::vector<ScheduledObserver> observers;
+  observers.push_back({"b", std::make_unique<RecordingObserver>(Need::contacts, &seen), every_strain(0.25)});
+  Scheduler scheduler(physics, std::move(observers), root, [&root] { root.flush(); });
+  const RunOutcome outcome = scheduler.run(RunInfo{}, RunLength{.steps = -1, .strain = 1.0}, nullptr);
+  EXPECT_TRUE(outcome.completed);
+  EXPECT_EQ(seen, expected);
+  EXPECT_EQ(outcome.final_clock.step, end_step);
+  EXPECT_NEAR(outcome.final_clock.strain, 1.0, 1e-9);
 }
 
 }  // namespace

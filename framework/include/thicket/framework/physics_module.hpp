@@ -24,8 +24,12 @@ class PhysicsModule {
   [[nodiscard]] virtual double shear_rate() const = 0;
   [[nodiscard]] virtual std::size_t particle_count() const = 0;
 
-  // Advance exactly `steps` steps; throws SimulationError when the state blows up.
-  virtual void advance(std::int64_t steps) = 0;
+  // Advance up to `steps` steps, every one with the time step timestep() returned before the
+  // call, and return how many were taken. A module whose time step adapts to the state stops
+  // early, after the step that decided the change; timestep() then returns the new step. (The
+  // scheduler plans events in steps of one size, so the size changes only between calls.)
+  // Throws SimulationError when the state blows up.
+  virtual std::int64_t advance(std::int64_t steps) = 0;
   // A view holding at least `needs`. Building it must not change the trajectory. Valid until
   // the next call of advance() or snapshot().
   [[nodiscard]] virtual const SnapshotView& snapshot(Needs needs) = 0;

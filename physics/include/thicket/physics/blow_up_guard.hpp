@@ -17,6 +17,11 @@ struct BlowUpBounds {
   double max_step_fraction = 0.1;
 };
 
+// max_k |v_k - u_inf(x_k)| dt / d_k, the largest motion of one step relative to the imposed
+// flow in diameters; NaN if any position, velocity or angular velocity is not finite.
+[[nodiscard]] double largest_step_fraction(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
+                                           int threads = 1);
+
 // Checks the state after a step, cheaply, and throws thicket::SimulationError naming the
 // step, the strain, the particle id(s), the value and the parameter to change.
 class BlowUpGuard {
@@ -24,8 +29,9 @@ class BlowUpGuard {
   BlowUpGuard(const BlowUpBounds& bounds, const Clock& clock) : bounds_(bounds), clock_(clock) {}
 
   // Non-finite positions or velocities, and the step displacement |v - u_inf(x)| dt; the
-  // cheap first pass runs on `threads` threads.
-  void check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
+  // cheap first pass runs on `threads` threads. Returns the largest |v - u_inf(x)| dt / d
+  // (the adaptive time step's measure of the motion).
+  double check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
                        int threads = 1) const;
   void check_overlap(std::uint64_t id_i, std::uint64_t id_j, double overlap, double smaller_diameter) const;
 

@@ -2,11 +2,13 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "thicket/framework/physics_module.hpp"
+#include "thicket/physics/adaptive_timestep.hpp"
 #include "thicket/physics/blow_up_guard.hpp"
 #include "thicket/physics/force_term.hpp"
 #include "thicket/physics/lees_edwards_box.hpp"
@@ -28,6 +30,8 @@ struct DemOptions {
   // same for the same count, and agree to round-off between counts.
   int threads = 1;
   BlowUpBounds bounds;
+  // `timestep: auto` adapting to the motion, with `timestep` as its ceiling; none: fixed.
+  std::optional<AdaptiveTimestepSettings> adaptive;
   // Facts about how the scene was turned into this module (time step choice, packing ...).
   std::vector<std::pair<std::string, std::string>> facts;
 };
@@ -47,7 +51,8 @@ class DemModule final : public PhysicsModule {
   [[nodiscard]] double timestep() const override { return integrator_.timestep(); }
   [[nodiscard]] double shear_rate() const override { return box_.shear_rate(); }
   [[nodiscard]] std::size_t particle_count() const override { return particles_.size(); }
-  void advance(std::int64_t steps) override;
+  // Stops early when the adaptive step changes size (PhysicsModule::advance).
+  std::int64_t advance(std::int64_t steps) override;
   [[nodiscard]] const SnapshotView& snapshot(Needs needs) override;
   void write_state(Sink& group) const override;
   [[nodiscard]] std::vector<std::pair<std::string, std::string>> facts() const override;
@@ -62,13 +67,16 @@ class DemModule final : public PhysicsModule {
   [[nodiscard]] const NeighbourList* neighbour_list() const { return neighbours_ ? &*neighbours_ : nullptr; }
   // eta_f of the suspending fluid if a term models one, nullopt for a dry scene.
   [[nodiscard]] std::optional<double> suspending_fluid_viscosity() const { return fluid_viscosity_; }
+  // The adaptive step's changes so far (empty for a fixed step).
+  [[nodiscard]] std::span<const TimestepChange> timestep_changes() const;
 
  private:
   void step();
   void rebuild_neighbours();
   void wrap_into_box(ParticleSystem& particles) const;
   void evaluate_forces(bool advance_history = true);
-  void check_state() const;
+  // The guard's checks; returns the largest step motion |v - u_inf| dt / d.
+  double check_state() const;
   [[nodiscard]] ForceContext force_context();
 
   ParticleSystem particles_;
@@ -79,7 +87,13 @@ class DemModule final : public PhysicsModule {
   std::optional<double> fluid_viscosity_;
   VelocityVerlet integrator_;
   DemOptions options_;
+  std::optional<AdaptiveTimestep> adaptive_;
   Clock clock_;
+  // The clock at the last change of step size: time = time_base_ + (step - step_base_) dt,
+  // from the step count (no sum that drifts over millions of steps).
+  std::int64_t step_base_ = 0;
+  double time_base_ = 0.0;
+  double last_step_fraction_ = 0.0;
 
   // What the last snapshot() handed out.
   SnapshotView view_;

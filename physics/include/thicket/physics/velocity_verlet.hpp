@@ -17,6 +17,8 @@ class VelocityVerlet {
   explicit VelocityVerlet(double timestep, int threads = 1);
 
   [[nodiscard]] double timestep() const { return dt_; }
+  // Between steps only (an adaptive run): the next kick-drift-kick uses the new size.
+  void set_timestep(double timestep);
   void kick(ParticleSystem& particles) const;
   void drift(ParticleSystem& particles, LeesEdwardsBox& box) const;
 
