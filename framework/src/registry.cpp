@@ -8,6 +8,14 @@
 
 namespace thicket {
 
+void Registry::add_scene_preset(ScenePreset preset) {
+  const auto same_key = [&](const ScenePreset& known) { return known.key == preset.key; };
+  if (std::any_of(scene_presets_.begin(), scene_presets_.end(), same_key)) {
+    throw std::invalid_argument("Registry: scene preset '" + preset.key + "' registered twice");
+  }
+  scene_presets_.push_back(std::move(preset));
+}
+
 void Registry::add_scene_parameter(ParameterSpec spec) {
   const auto same_name = [&](const ParameterSpec& known) { return known.name == spec.name; };
   if (std::any_of(scene_parameters_.begin(), scene_parameters_.end(), same_name)) {

@@ -288,6 +288,7 @@ ParameterSchema scene_schema(const Registry& registry) {
   schema.add(required(of_section(declare("run", ParameterType::section, "how long the run lasts: strain | steps"), run)));
 
   for (const ParameterSpec& spec : registry.scene_parameters()) schema.add(spec);
+  for (const ScenePreset& preset : registry.scene_presets()) schema.add(preset_parameter(preset));
 
   auto forces = std::make_shared<ParameterSchema>("forces", "the force terms; a term not named here is off");
   for (const ComponentInfo& term : registry.force_terms()) {
@@ -331,6 +332,8 @@ Scene load_scene(const std::string& file, const std::vector<SceneOverride>& over
   YAML::Node root = read_scene_document(file);
   const ParameterSchema schema = scene_schema(registry);
   const std::vector<OverrideOrigin> origins = apply_overrides(root, overrides, &schema);
+  // After the overrides: a preset fills only what neither the file nor --set wrote.
+  apply_scene_presets(root, registry.scene_presets());
   const SettingsBuilder builder(file, scene_folder(file), origins);
   Scene scene{file, builder.build(root, schema), ""};
   check_observer_names_unique(scene.root);

@@ -7,6 +7,7 @@ namespace thicket::physics {
 void register_components(thicket::Registry& registry) {
   for (ParameterSpec& spec : dem_scene_parameters()) registry.add_scene_parameter(std::move(spec));
   for (ComponentInfo& term : dem_force_terms()) registry.add_force_term(std::move(term));
+  registry.add_scene_preset(dem_accuracy_preset());
   registry.add_scene_check(check_dem_scene);
   registry.set_physics([](const Settings& scene) -> std::unique_ptr<PhysicsModule> { return make_dem_module(scene); });
 }

@@ -241,6 +241,13 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
   const std::optional<double> fixed =
       integrator.is_auto("timestep") ? std::nullopt : std::optional<double>(integrator.real("timestep"));
   const TimestepChoice choice = choose_timestep(scales, fixed, integrator.real("safety"));
+  if (!fixed && choice.stable_limit && choice.timestep > *choice.stable_limit * (1.0 + 1e-12)) {
+    integrator.fail("safety",
+                    "safety <= " + number(integrator.real("safety") * *choice.stable_limit / choice.timestep) +
+                        " (the auto step " + number(choice.timestep) + " would pass the stability limit " +
+                        number(*choice.stable_limit) + " set by the " + choice.stable_limit_scale + ")",
+                    number(integrator.real("safety")));
+  }
   if (fixed && choice.stable_limit && *fixed > *choice.stable_limit && !integrator.boolean("allow_unstable")) {
     integrator.fail("timestep",
                     "timestep <= " + number(*choice.stable_limit) + " (the stability limit set by the " +

@@ -124,9 +124,13 @@ std::vector<ParameterSpec> dem_scene_parameters() {
                                 "motion (integrator.adapt)",
                                 "auto"),
                         0.0, exclusive));
-  integrator->add(below(above(declare("safety", ParameterType::real, "factor on the auto time step", "1"), 0.0,
-                              exclusive),
-                        1.0, inclusive));
+  integrator->add(below(above(declare("safety", ParameterType::real,
+                                      "factor on the auto time step: below 1 for accuracy, above 1 for speed, up to "
+                                      "the stability limit of the limiting scale (5 for t_c/50, 10 for 0.1 tau_v; "
+                                      "docs/speed-accuracy.md)",
+                                      "1"),
+                              0.0, exclusive),
+                        20.0, inclusive));
   integrator->add(declare("adapt", ParameterType::boolean,
                           "with timestep auto: halve the step while a particle moves more than 1% of its diameter "
                           "per step relative to the flow, double it back when the motion allows (at most down to "
@@ -145,6 +149,27 @@ std::vector<ParameterSpec> dem_scene_parameters() {
                         0.0, exclusive));
   specs.push_back(of(declare("integrator", ParameterType::section, "the time integration", "{}"), integrator));
   return specs;
+}
+
+ScenePreset dem_accuracy_preset() {
+  // PROVISIONAL values, replaced by the study's once it has run.
+  const auto values = [](const std::string& safety, const std::string& stiffness, const std::string& gap_max,
+                         const std::string& model) {
+    return std::vector<PresetValue>{
+        {"integrator.safety", safety, ""},
+        {"forces.contact.stiffness", stiffness, "forces.contact"},
+        {"forces.lubrication.gap_max", gap_max, "forces.lubrication"},
+        {"forces.lubrication.model", model, "forces.lubrication"},
+    };
+  };
+  return ScenePreset{
+      "accuracy",
+      "speed against accuracy in one word (docs/speed-accuracy.md)",
+      {
+          {"fast", "the cheapest setting", values("10", "1e4", "0.025", "normal")},
+          {"balanced", "the paper's error bars", values("5", "1e5", "0.05", "normal")},
+          {"accurate", "the study's reference", values("2", "1e6", "0.1", "full")},
+      }};
 }
 
 std::vector<ComponentInfo> dem_force_terms() {

@@ -65,7 +65,7 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
 
 TimestepChoice choose_timestep(const std::vector<Timescale>& scales, std::optional<double> fixed, double safety) {
   if (scales.empty()) throw std::invalid_argument("choose_timestep: no time scale");
-  if (!(safety > 0.0 && safety <= 1.0)) throw std::invalid_argument("choose_timestep: safety must be in (0, 1]");
+  if (!(safety > 0.0)) throw std::invalid_argument("choose_timestep: safety must be positive");
   TimestepChoice choice;
   double best_auto = std::numeric_limits<double>::infinity();
   for (const Timescale& scale : scales) {

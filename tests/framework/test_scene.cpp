@@ -467,3 +467,51 @@ TEST_F(SceneTest, SceneSchemaHasTheFrameworkKeysAndTheRegistrys) {
 
 }  // namespace
 }  // namespace thicket
+
+namespace thicket {
+namespace {
+
+// A registry with a preset `speed: slow | quick` over the test registry's keys.
+class ScenePresetTest : public SceneTest {
+ protected:
+  void SetUp() override {
+    SceneTest::SetUp();
+    registry_.add_scene_preset(ScenePreset{
+        "speed",
+        "a test preset",
+        {{"slow", "careful", {{"forces.contact.stiffness", "1e6", "forces.contact"}, {"seed", "5", ""}}},
+         {"quick", "rough", {{"forces.contact.stiffness", "1e2", "forces.contact"},
+                             {"forces.drag.coefficient", "3", "forces.drag"}}}}});
+  }
+};
+
+TEST_F(ScenePresetTest, FillsOnlyWhatTheSceneLeavesOutAndNeverTurnsATermOn) {
+  const std::string scene_without_stiffness =
+      "run: {steps: 10}\nparticles: {count: 10}\nforces: {contact: {friction: 0.5}}\nspeed: slow\n";
+  const Scene slow = load(scene_without_stiffness);
+  const Settings& contact = slow.root.section("forces").section("contact");
+  EXPECT_DOUBLE_EQ(contact.real("stiffness"), 1e6);
+  EXPECT_DOUBLE_EQ(contact.real("friction"), 0.5);
+  EXPECT_EQ(slow.root.integer("seed"), 5);
+  // The resolved scene written to the output holds the filled values.
+  EXPECT_DOUBLE_EQ(YAML::Load(slow.resolved_yaml)["forces"]["contact"]["stiffness"].as<double>(), 1e6)
+      << slow.resolved_yaml;
+  // The file's value wins; so does --set over the preset.
+  const Scene written = load(base_scene + std::string("speed: slow\n"));
+  EXPECT_DOUBLE_EQ(written.root.section("forces").section("contact").real("stiffness"), 1e3);
+  const Scene overridden = load(scene_without_stiffness, {"forces.contact.stiffness=7"});
+  EXPECT_DOUBLE_EQ(overridden.root.section("forces").section("contact").real("stiffness"), 7.0);
+  // `quick` names drag's coefficient, but the scene has no drag: no drag appears.
+  const Scene rough = load("run: {steps: 10}\nparticles: {count: 10}\nforces: {contact: {}}\nspeed: quick\n");
+  EXPECT_FALSE(rough.root.section("forces").has("drag"));
+  EXPECT_DOUBLE_EQ(rough.root.section("forces").section("contact").real("stiffness"), 1e2);
+}
+
+TEST_F(ScenePresetTest, AnUnknownChoiceIsAConfigErrorAtItsKey) {
+  const ConfigError error = load_error("run: {steps: 10}\nparticles: {count: 10}\nspeed: fastest\n");
+  expect_in_file(error, 3, 8, "speed");
+  EXPECT_NE(std::string(error.what()).find("slow"), std::string::npos) << error.what();
+}
+
+}  // namespace
+}  // namespace thicket

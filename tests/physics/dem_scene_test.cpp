@@ -99,6 +99,15 @@ TEST_F(DemScene, AFixedStepAboveTheStabilityLimitIsRefusedUnlessAllowed) {
   EXPECT_EQ(error_key(base + "integrator: {timestep: 0.01, allow_unstable: true}\n"), "");
 }
 
+TEST_F(DemScene, AutoSafetyMayGrowTheStepUpToTheStabilityLimit) {
+  // Contacts only: auto = safety t_c/50, limit t_c/10, so safety may go up to 5 and no further.
+  const std::string base = run + "particles: {count: 50}\nvolume_fraction: 0.2\nforces: {contact: {stiffness: 1e4}}\n";
+  EXPECT_EQ(error_key(base + "integrator: {safety: 5}\n"), "");
+  EXPECT_EQ(error_key(base + "integrator: {safety: 5.5}\n"), "integrator.safety");
+  EXPECT_NE(last_message_.find("safety <= 5"), std::string::npos) << last_message_;
+  EXPECT_NE(last_message_.find("contact time"), std::string::npos) << last_message_;
+}
+
 TEST_F(DemScene, ExplicitParticlesKeepTheirPlacesAndVelocities) {
   const auto module = make_dem_module(scene(run + R"(
 particles:

@@ -8,6 +8,7 @@
 #include "thicket/framework/observer.hpp"
 #include "thicket/framework/parameter_schema.hpp"
 #include "thicket/framework/physics_module.hpp"
+#include "thicket/framework/scene_preset.hpp"
 #include "thicket/framework/settings.hpp"
 
 namespace thicket {
@@ -36,9 +37,12 @@ class Registry {
   void add_observer(ComponentInfo info, ObserverFactory factory);
   void set_physics(PhysicsFactory factory);
   void add_scene_check(SceneCheck check);
+  // A scene key whose choices fill other keys (scene_preset.hpp), applied before validation.
+  void add_scene_preset(ScenePreset preset);
 
   [[nodiscard]] const std::vector<ParameterSpec>& scene_parameters() const { return scene_parameters_; }
   [[nodiscard]] const std::vector<ComponentInfo>& force_terms() const { return force_terms_; }
+  [[nodiscard]] const std::vector<ScenePreset>& scene_presets() const { return scene_presets_; }
   [[nodiscard]] std::vector<ComponentInfo> observers() const;
   [[nodiscard]] bool has_observer(const std::string& type) const;
   // The observer's schema including the common keys (type, name, every, at, after).
@@ -61,6 +65,7 @@ class Registry {
   std::map<std::string, ObserverEntry> observers_;
   PhysicsFactory physics_;
   std::vector<SceneCheck> scene_checks_;
+  std::vector<ScenePreset> scene_presets_;
 };
 
 }  // namespace thicket

@@ -12,6 +12,10 @@ namespace thicket::physics {
 // The top-level scene keys the DEM declares, each with its schema (the single source for
 // validation, `thicket list` and docs/config-reference.md).
 [[nodiscard]] std::vector<ParameterSpec> dem_scene_parameters();
+// `accuracy: fast | balanced | accurate`: the time-step safety, the contact stiffness and the
+// lubrication range and model, at values the speed-accuracy study measured
+// (docs/speed-accuracy.md, bench/accuracy/speed_accuracy_study.py).
+[[nodiscard]] ScenePreset dem_accuracy_preset();
 // The force terms: `contact` (stiffness, damping) and `drag` (no parameters).
 [[nodiscard]] std::vector<ComponentInfo> dem_force_terms();
 
