@@ -61,18 +61,32 @@ KNOBS = {
 AVERAGING_FRACTIONS = [0.25, 0.5]
 
 
-def scene_yaml(scene, knobs, strain, warmup, seed):
+PRESETS = ["fast", "balanced", "accurate"]
+
+
+def scene_yaml(scene, knobs, strain, warmup, seed, preset=None):
+    """The scene of one run; with `preset`, the keys the preset sets are left to it."""
     total = warmup + strain * knobs["strain_factor"]
+    if preset is None:
+        contact = f"stiffness: {knobs['stiffness']:g}, "
+        lubrication = f"{{model: {knobs['model']}, gap_min: {knobs['gap_min']:g}, gap_max: {knobs['gap_max']:g}}}"
+        integrator = f"{{timestep: auto, safety: {knobs['safety']:g}}}"
+        accuracy = ""
+    else:
+        contact = ""
+        lubrication = "{}"
+        integrator = "{timestep: auto}"
+        accuracy = f"accuracy: {preset}\n"
     return f"""\
-seed: {seed}
+{accuracy}seed: {seed}
 particles: {{count: {knobs['count']}, diameters: [1.0, 1.4], density: 0.04}}
 volume_fraction: {scene['phi']}
 flow: {{shear_rate: 1.0}}
 forces:
-  contact: {{stiffness: {knobs['stiffness']:g}, friction: {scene['mu']:g}}}
-  lubrication: {{model: {knobs['model']}, gap_min: {knobs['gap_min']:g}, gap_max: {knobs['gap_max']:g}}}
+  contact: {{{contact}friction: {scene['mu']:g}}}
+  lubrication: {lubrication}
   drag: {{}}
-integrator: {{timestep: auto, safety: {knobs['safety']:g}}}
+integrator: {integrator}
 run: {{strain: {total:g}}}
 observers:
   - {{type: rheology, every: {{strain: 0.02}}, after: {{strain: {warmup:g}}}}}
@@ -196,6 +210,8 @@ def main():
     parser.add_argument("--strain", type=float, default=4.0, help="averaging strain of the base run")
     parser.add_argument("--warmup", type=float, default=1.0)
     parser.add_argument("--seed", type=int, default=3)
+    parser.add_argument("--presets", default=",".join(PRESETS),
+                        help="accuracy presets to run as thicket sets them (empty: none)")
     args = parser.parse_args()
     if not os.path.exists(args.thicket):
         subprocess.run([os.path.join(root, "scripts/ensure_dependencies.sh")], check=False)
@@ -205,6 +221,7 @@ def main():
     scenes = args.scenes.split(",")
     knobs = args.knobs.split(",")
 
+    presets = [p for p in args.presets.split(",") if p]
     runs = []  # (scene, label, knob, value, settings)
     for scene in scenes:
         runs.append((scene, "reference", None, None, REFERENCE))
@@ -213,13 +230,16 @@ def main():
             for value in KNOBS[knob]:
                 runs.append((scene, f"{knob}={value:g}" if not isinstance(value, str) else f"{knob}={value}", knob,
                              value, BASE | {knob: value}))
+        for preset in presets:
+            runs.append((scene, f"preset={preset}", "preset", preset, BASE))
     started = time.time()
     outputs = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         futures = {}
         for scene, label, knob, value, settings in runs:
             name = f"{scene}.{label}".replace("=", "-")
-            text = scene_yaml(SCENES[scene], settings, args.strain, args.warmup, args.seed)
+            text = scene_yaml(SCENES[scene], settings, args.strain, args.warmup, args.seed,
+                              preset=value if knob == "preset" else None)
             futures[pool.submit(run_one, args.thicket, args.workdir, name, text)] = (scene, label)
         for future in concurrent.futures.as_completed(futures):
             scene, label = futures[future]
@@ -296,7 +316,7 @@ def plot(args, results):
     for scene, entries in results.items():
         fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
         base = entries[1]
-        knobs = sorted({e["knob"] for e in entries[2:]})
+        knobs = sorted({e["knob"] for e in entries[2:] if e["knob"] != "preset"})
         for ax, (q, title) in zip(axes.flat, quantities):
             for knob in knobs:
                 chosen = [base] + [e for e in entries if e["knob"] == knob]
@@ -305,6 +325,11 @@ def plot(args, results):
                 error = [abs(e["errors"][q][0]) for e in chosen]
                 sigma = [e["errors"][q][1] for e in chosen]
                 ax.errorbar(cost, error, yerr=sigma, marker="o", capsize=2, label=knob)
+            for e in entries:
+                if e["knob"] == "preset":
+                    ax.plot(e["figures"]["wall_seconds"], abs(e["errors"][q][0]), "k*", markersize=11)
+                    ax.annotate(e["label"].split("=")[1], (e["figures"]["wall_seconds"], abs(e["errors"][q][0])),
+                                fontsize=7, xytext=(4, 4), textcoords="offset points")
             ax.set_xscale("log")
             ax.set_xlabel("wall seconds")
             ax.set_title(title, fontsize=9)

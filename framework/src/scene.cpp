@@ -331,9 +331,18 @@ ParameterSchema scene_schema(const Registry& registry) {
 Scene load_scene(const std::string& file, const std::vector<SceneOverride>& overrides, const Registry& registry) {
   YAML::Node root = read_scene_document(file);
   const ParameterSchema schema = scene_schema(registry);
-  const std::vector<OverrideOrigin> origins = apply_overrides(root, overrides, &schema);
-  // After the overrides: a preset fills only what neither the file nor --set wrote.
-  apply_scene_presets(root, registry.scene_presets());
+  std::vector<OverrideOrigin> origins = apply_overrides(root, overrides, &schema);
+  // After the overrides: a preset fills only what neither the file nor --set wrote, and a
+  // mistake in a filled value is reported where the preset is chosen.
+  for (const PresetFill& fill : apply_scene_presets(root, registry.scene_presets())) {
+    const bool chosen_by_override = std::any_of(origins.begin(), origins.end(), [&](const OverrideOrigin& origin) {
+      return is_at_or_below(fill.preset_key, origin.key_path);
+    });
+    const YAML::Mark mark = static_cast<const YAML::Node&>(root)[fill.preset_key].Mark();
+    const SourceLocation where = chosen_by_override || mark.is_null() ? SourceLocation{override_file, 1, 1}
+                                                                      : SourceLocation{file, mark.line + 1, mark.column + 1};
+    origins.push_back({fill.key_path, 1, where});
+  }
   const SettingsBuilder builder(file, scene_folder(file), origins);
   Scene scene{file, builder.build(root, schema), ""};
   check_observer_names_unique(scene.root);

@@ -29,27 +29,30 @@ YAML::Node find(const YAML::Node& root, const std::string& path) {
 }
 
 // Sets a dotted path unless it is written, creating maps on its way; a non-map on the way
-// is left for validation to report.
-void fill(YAML::Node& root, const std::string& path, const YAML::Node& value) {
+// is left for validation to report. True when it set the value.
+bool fill(YAML::Node& root, const std::string& path, const YAML::Node& value) {
   const std::vector<std::string> parts = split_dots(path);
   YAML::Node node;
   node.reset(root);
   for (std::size_t k = 0; k < parts.size(); ++k) {
     if (node.IsNull()) node = YAML::Node(YAML::NodeType::Map);
-    if (!node.IsMap()) return;
+    if (!node.IsMap()) return false;
     if (k + 1 == parts.size()) {
-      if (!node[parts[k]].IsDefined()) node[parts[k]] = value;
-      return;
+      if (node[parts[k]].IsDefined()) return false;
+      node[parts[k]] = value;
+      return true;
     }
     if (!node[parts[k]].IsDefined()) node[parts[k]] = YAML::Node(YAML::NodeType::Map);
     YAML::Node next = node[parts[k]];
     node.reset(next);
   }
+  return false;
 }
 
 }  // namespace
 
-void apply_scene_presets(YAML::Node& root, std::span<const ScenePreset> presets) {
+std::vector<PresetFill> apply_scene_presets(YAML::Node& root, std::span<const ScenePreset> presets) {
+  std::vector<PresetFill> filled;
   for (const ScenePreset& preset : presets) {
     const YAML::Node chosen = find(root, preset.key);
     if (!chosen.IsScalar()) continue;
@@ -58,9 +61,10 @@ void apply_scene_presets(YAML::Node& root, std::span<const ScenePreset> presets)
     if (choice == preset.choices.end()) continue;
     for (const PresetValue& value : choice->values) {
       if (!value.within.empty() && !find(root, value.within).IsDefined()) continue;
-      fill(root, value.key_path, YAML::Load(value.value));
+      if (fill(root, value.key_path, YAML::Load(value.value))) filled.push_back({value.key_path, preset.key});
     }
   }
+  return filled;
 }
 
 ParameterSpec preset_parameter(const ScenePreset& preset) {

@@ -219,7 +219,8 @@ class SettingsBuilder::Validator {
   [[nodiscard]] SourceLocation key_location(const YAML::Node& key, const std::string& path, const Place& parent) const;
   [[nodiscard]] SourceLocation file_location(const YAML::Mark& mark) const;
   [[nodiscard]] const OverrideOrigin* covering_override(const std::string& path) const;
-  [[nodiscard]] bool override_below(const std::string& path) const;
+  [[nodiscard]] const OverrideOrigin* override_below(const std::string& path) const;
+  [[nodiscard]] static SourceLocation override_location(const OverrideOrigin& origin);
   [[noreturn]] static void fail(const Place& place, std::string expected, std::string got) {
     throw ConfigError(place.where, place.path, std::move(expected), std::move(got));
   }
@@ -243,11 +244,15 @@ const OverrideOrigin* SettingsBuilder::Validator::covering_override(const std::s
   return best;
 }
 
-bool SettingsBuilder::Validator::override_below(const std::string& path) const {
+const OverrideOrigin* SettingsBuilder::Validator::override_below(const std::string& path) const {
   for (const OverrideOrigin& origin : builder_.overrides_) {
-    if (starts_below(origin.key_path, path)) return true;
+    if (starts_below(origin.key_path, path)) return &origin;
   }
-  return false;
+  return nullptr;
+}
+
+SourceLocation SettingsBuilder::Validator::override_location(const OverrideOrigin& origin) {
+  return origin.filled_by ? *origin.filled_by : SourceLocation{"--set", 1, 1};
 }
 
 SourceLocation SettingsBuilder::Validator::key_location(const YAML::Node& key, const std::string& path,
@@ -255,11 +260,14 @@ SourceLocation SettingsBuilder::Validator::key_location(const YAML::Node& key, c
   if (parent.from_default) return parent.where;
   if (const OverrideOrigin* origin = covering_override(path)) {
     const YAML::Mark mark = key.Mark();
-    if (origin->key_path == path || mark.is_null()) return {"--set", 1, 1};
+    if (origin->filled_by || origin->key_path == path || mark.is_null()) return override_location(*origin);
     // A key inside the override's value, e.g. `--set forces={contact: {stifness: 1}}`.
     return {"--set", mark.line + 1, mark.line == 0 ? origin->value_column + mark.column : mark.column + 1};
   }
-  if (key.Mark().is_null()) return override_below(path) ? SourceLocation{"--set", 1, 1} : parent.where;
+  if (key.Mark().is_null()) {
+    const OverrideOrigin* below = override_below(path);
+    return below ? override_location(*below) : parent.where;
+  }
   return file_location(key.Mark());
 }
 
@@ -269,6 +277,10 @@ Place SettingsBuilder::Validator::value_place(const YAML::Node& value, std::stri
   if (parent.from_default) return place;
   const YAML::Mark mark = value.Mark();
   if (const OverrideOrigin* origin = covering_override(place.path)) {
+    if (origin->filled_by) {
+      place.where = *origin->filled_by;
+      return place;
+    }
     place.from_override = true;
     if (mark.is_null()) {
       place.where = {"--set", 1, origin->value_column};
@@ -278,7 +290,8 @@ Place SettingsBuilder::Validator::value_place(const YAML::Node& value, std::stri
     return place;
   }
   if (mark.is_null()) {
-    if (override_below(place.path)) place.where = {"--set", 1, 1};  // a map the override created
+    // A map an override or a preset created.
+    if (const OverrideOrigin* below = override_below(place.path)) place.where = override_location(*below);
     return place;
   }
   // yaml-cpp marks an empty value (`key:` and nothing) where the next token starts; the key is

@@ -166,7 +166,7 @@ ScenePreset dem_accuracy_preset() {
       "accuracy",
       "speed against accuracy in one word (docs/speed-accuracy.md)",
       {
-          {"fast", "the cheapest setting", values("10", "1e4", "0.025", "normal")},
+          {"fast", "the cheapest setting", values("5", "1e4", "0.025", "normal")},
           {"balanced", "the paper's error bars", values("5", "1e5", "0.05", "normal")},
           {"accurate", "the study's reference", values("2", "1e6", "0.1", "full")},
       }};

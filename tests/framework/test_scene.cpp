@@ -481,7 +481,8 @@ class ScenePresetTest : public SceneTest {
         "a test preset",
         {{"slow", "careful", {{"forces.contact.stiffness", "1e6", "forces.contact"}, {"seed", "5", ""}}},
          {"quick", "rough", {{"forces.contact.stiffness", "1e2", "forces.contact"},
-                             {"forces.drag.coefficient", "3", "forces.drag"}}}}});
+                             {"forces.drag.coefficient", "3", "forces.drag"}}},
+         {"broken", "fills a value the schema refuses", {{"forces.contact.stiffness", "-1", "forces.contact"}}}}});
   }
 };
 
@@ -505,6 +506,17 @@ TEST_F(ScenePresetTest, FillsOnlyWhatTheSceneLeavesOutAndNeverTurnsATermOn) {
   const Scene rough = load("run: {steps: 10}\nparticles: {count: 10}\nforces: {contact: {}}\nspeed: quick\n");
   EXPECT_FALSE(rough.root.section("forces").has("drag"));
   EXPECT_DOUBLE_EQ(rough.root.section("forces").section("contact").real("stiffness"), 1e2);
+}
+
+TEST_F(ScenePresetTest, AMistakeInAFilledValueIsReportedWhereThePresetIsChosen) {
+  const ConfigError error =
+      load_error("run: {steps: 10}\nparticles: {count: 10}\nforces: {contact: {}}\nspeed: broken\n");
+  expect_in_file(error, 4, 8, "forces.contact.stiffness");
+  // Chosen on the command line: reported there.
+  const ConfigError from_set =
+      load_error("run: {steps: 10}\nparticles: {count: 10}\nforces: {contact: {}}\n", {"speed=broken"});
+  EXPECT_EQ(from_set.where().file, "--set") << from_set.what();
+  EXPECT_EQ(from_set.key_path(), "forces.contact.stiffness");
 }
 
 TEST_F(ScenePresetTest, AnUnknownChoiceIsAConfigErrorAtItsKey) {

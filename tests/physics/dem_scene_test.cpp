@@ -3,6 +3,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <numbers>
 #include <string>
 
@@ -182,6 +184,72 @@ TEST_F(DemScene, FinalStateHasTheDocumentedLayout) {
   EXPECT_NEAR(std::get<double>(sink.attribute("time")), 3 * module->timestep(), 1e-18);
   (void)std::get<double>(sink.attribute("shear_offset"));
   (void)std::get<double>(sink.attribute("strain"));
+}
+
+}  // namespace
+}  // namespace thicket::physics
+
+namespace thicket::physics {
+namespace {
+
+// Every accuracy preset must build every kind of scene it may meet: a dry contact scene (the
+// step then limited by t_c, safety <= 5), a suspension (limited by tau_v), and one with drag
+// only. Each filled key must hold the preset's value, and a written key the scene's.
+TEST(AccuracyPreset, EveryChoiceBuildsDryAndWetScenesAndWrittenKeysWin) {
+  Registry registry;
+  register_components(registry);
+  const ScenePreset preset = dem_accuracy_preset();
+  ASSERT_EQ(preset.key, "accuracy");
+  const std::string folder = ::testing::TempDir();
+  const std::vector<std::string> bodies = {
+      "forces: {contact: {friction: 0.5}}\n",
+      "forces: {contact: {friction: 0.5}, drag: {}, lubrication: {}}\n",
+      "forces: {drag: {}}\n",
+  };
+  for (const PresetChoice& choice : preset.choices) {
+    for (const std::string& body : bodies) {
+      const std::string file = folder + "/preset_" + choice.name + ".yaml";
+      std::ofstream(file) << "accuracy: " << choice.name << "\nrun: {steps: 2}\n"
+                          << "particles: {count: 60, density: 0.04}\nvolume_fraction: 0.3\n" << body;
+      SCOPED_TRACE(choice.name + ": " + body);
+      Scene scene;
+      ASSERT_NO_THROW(scene = load_scene(file, {}, registry));
+      ASSERT_NO_THROW((void)registry.make_physics(scene.root));
+      const YAML::Node resolved = YAML::Load(scene.resolved_yaml);
+      for (const PresetValue& value : choice.values) {
+        YAML::Node node;
+        node.reset(resolved);
+        bool present = true;
+        std::stringstream path(value.key_path);
+        for (std::string part; std::getline(path, part, '.');) {
+          const YAML::Node& map = node;
+          const YAML::Node child = map[part];
+          if (!child) {
+            present = false;
+            break;
+          }
+          node.reset(child);
+        }
+        const bool applies = value.within.empty() || body.find(value.within.substr(value.within.rfind('.') + 1)) !=
+                                                         std::string::npos;
+        EXPECT_EQ(present, applies) << value.key_path;
+        if (!present) continue;
+        double number = 0.0;
+        if (YAML::convert<double>::decode(YAML::Load(value.value), number)) {
+          EXPECT_DOUBLE_EQ(node.as<double>(), number) << value.key_path;
+        } else {
+          EXPECT_EQ(node.as<std::string>(), value.value) << value.key_path;
+        }
+      }
+    }
+  }
+  // Written keys win over the preset.
+  const std::string file = folder + "/preset_written.yaml";
+  std::ofstream(file) << "accuracy: fast\nrun: {steps: 2}\nparticles: {count: 60}\nvolume_fraction: 0.3\n"
+                      << "forces: {contact: {stiffness: 12345}}\nintegrator: {safety: 0.5}\n";
+  const Scene scene = load_scene(file, {}, registry);
+  EXPECT_DOUBLE_EQ(scene.root.section("forces").section("contact").real("stiffness"), 12345.0);
+  EXPECT_DOUBLE_EQ(scene.root.section("integrator").real("safety"), 0.5);
 }
 
 }  // namespace

@@ -33,9 +33,15 @@ struct ScenePreset {
   std::vector<PresetChoice> choices;
 };
 
-// Fills the document's unwritten keys from each preset the document names. A value that is
-// not one of the choices is left alone, for the schema to report with its location.
-void apply_scene_presets(YAML::Node& root, std::span<const ScenePreset> presets);
+// A key a preset filled, and the preset key that did it.
+struct PresetFill {
+  std::string key_path;
+  std::string preset_key;
+};
+
+// Fills the document's unwritten keys from each preset the document names and returns what it
+// filled. A value that is not one of the choices is left alone, for the schema to report.
+std::vector<PresetFill> apply_scene_presets(YAML::Node& root, std::span<const ScenePreset> presets);
 
 // The preset's own scene key: one of its choices, documented with what each sets.
 [[nodiscard]] ParameterSpec preset_parameter(const ScenePreset& preset);

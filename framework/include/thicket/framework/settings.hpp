@@ -1,6 +1,7 @@
 #pragma once
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -64,9 +65,12 @@ class Settings {
 // values at or under `key_path` are reported in file "--set", line 1, counting columns from
 // `value_column` (where the value starts in the argument); the key itself at column 1.
 // Relative paths there are relative to the current directory, as typed.
+// A key a scene preset filled (scene_preset.hpp) is reported at `filled_by`, where the
+// preset's own key is written.
 struct OverrideOrigin {
   std::string key_path;
   int value_column = 1;
+  std::optional<SourceLocation> filled_by;
 };
 
 // Validates a YAML node against a schema and builds Settings. Throws ConfigError on the
