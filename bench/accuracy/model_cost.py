@@ -102,8 +102,10 @@ def main() -> None:
     rows = []
     reference_rate = None
     for index, (name, forces, observers) in enumerate(variants()):
+        # One fixed dt for every variant compares the cost per step; with lubrication 1e-4 is
+        # 0.9 tau_v, above the accepted 0.5 tau_v, which only matters for accuracy here.
         scene = {"particles": {"from": str(start), "density": 1.0}, "flow": {"shear_rate": 0.05}, "forces": forces,
-                 "integrator": {"timestep": 1.0e-4}, "run": {"steps": args.steps}, "observers": observers}
+                 "integrator": {"timestep": 1.0e-4, "allow_unstable": True}, "run": {"steps": args.steps}, "observers": observers}
         rates = [run(thicket, scene, workdir, f"variant{index}")["run"]["particle_steps_per_second"]
                  for _ in range(args.repeats)]
         rate = statistics.median(rates)

@@ -609,7 +609,9 @@ def thicket_scene(scene, case, start_h5, steps, dt, sample_strain=None):
         "fluid": {"viscosity": scene.viscosity},
         "flow": {"shear_rate": scene.shear_rate},
         "forces": thicket_forces(scene, case),
-        "integrator": {"timestep": dt},
+        # Both codes at the same dt, as the comparison prescribes: (c)'s 1e-4 is 0.9 tau_v, above
+        # thicket's accepted 0.5 tau_v (docs/speed-accuracy.md: at tau_v the physics goes wrong).
+        "integrator": {"timestep": dt, "allow_unstable": True},
         "run": {"steps": steps},
     }
     if sample_strain:

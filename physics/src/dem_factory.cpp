@@ -248,7 +248,9 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
                         number(*choice.stable_limit) + " set by the " + choice.stable_limit_scale + ")",
                     number(integrator.real("safety")));
   }
-  if (fixed && choice.stable_limit && *fixed > *choice.stable_limit && !integrator.boolean("allow_unstable")) {
+  // A step written as the limit itself (e.g. 0.5 tau_v to six digits) is accepted: 1e-6 relative slack.
+  if (fixed && choice.stable_limit && *fixed > *choice.stable_limit * (1.0 + 1e-6) &&
+      !integrator.boolean("allow_unstable")) {
     integrator.fail("timestep",
                     "timestep <= " + number(*choice.stable_limit) + " (the stability limit set by the " +
                         choice.stable_limit_scale + "; use auto, a smaller step, or integrator.allow_unstable: true)",

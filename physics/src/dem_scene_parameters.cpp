@@ -126,7 +126,7 @@ std::vector<ParameterSpec> dem_scene_parameters() {
                         0.0, exclusive));
   integrator->add(below(above(declare("safety", ParameterType::real,
                                       "factor on the auto time step: below 1 for accuracy, above 1 for speed, up to "
-                                      "the stability limit of the limiting scale (5 for t_c/50, 10 for 0.1 tau_v; "
+                                      "the stability limit of the limiting scale (5 for t_c/50 and for 0.1 tau_v; "
                                       "docs/speed-accuracy.md)",
                                       "1"),
                               0.0, exclusive),
@@ -137,7 +137,7 @@ std::vector<ParameterSpec> dem_scene_parameters() {
                           "1/1024 of the auto step; every change is recorded in the output)",
                           "true"));
   integrator->add(declare("allow_unstable", ParameterType::boolean,
-                          "accept a fixed timestep above the stability limit (t_c/10, 2 tau_drag, tau_v, 2 m_eff/gamma_n)", "false"));
+                          "accept a fixed timestep above the stability limit (t_c/10, 2 tau_drag, tau_v/2, 2 m_eff/gamma_n)", "false"));
   integrator->add(above(declare("threads", ParameterType::integer,
                                 "OpenMP threads of the force loops and updates; the same count gives bitwise the same "
                                 "run, other counts agree to round-off",

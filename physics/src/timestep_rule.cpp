@@ -53,7 +53,7 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
                       std::string("viscous time tau_v = m_eff/(") +
                           (inputs.lubrication->log_squeeze ? "squeeze + log squeeze" : "squeeze") +
                           " resistance at h_min) of the pair " + pair_name,
-                      *shortest, 0.1, 1.0});
+                      *shortest, 0.1, 0.5});
   }
   if (scales.empty()) {
     const double flow_time = inputs.shear_rate > 0.0 ? 1.0 / inputs.shear_rate : 1.0;

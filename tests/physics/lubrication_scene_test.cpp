@@ -62,13 +62,13 @@ TEST_F(LubricationScene, FullModelAndGapsAreReadFromTheScene) {
 
 TEST_F(LubricationScene, AFixedStepAboveTheViscousTimeIsRefusedNamingTheLimitUnlessAllowed) {
   const std::string forces = "forces: {contact: {stiffness: 1e4}, lubrication: {}}\n";
-  // 2e-4 is below the contact limit t_c/10 = 1.6e-3 but above tau_v = 1.1e-4.
-  EXPECT_EQ(error_key(base + forces + "integrator: {timestep: 2.0e-4}\n"), "integrator.timestep");
+  // 1e-4 is below the contact limit t_c/10 = 1.6e-3 but above tau_v/2 = 5.6e-5 (tau_v = 1.1e-4).
+  EXPECT_EQ(error_key(base + forces + "integrator: {timestep: 1.0e-4}\n"), "integrator.timestep");
   EXPECT_NE(last_message_.find("viscous time"), std::string::npos) << last_message_;
-  EXPECT_NE(last_message_.find("0.000111111"), std::string::npos) << last_message_;
+  EXPECT_NE(last_message_.find("5.55556e-05"), std::string::npos) << last_message_;
   EXPECT_NE(last_message_.find("allow_unstable"), std::string::npos) << last_message_;
-  EXPECT_EQ(error_key(base + forces + "integrator: {timestep: 1.0e-4}\n"), "");
-  EXPECT_EQ(error_key(base + forces + "integrator: {timestep: 2.0e-4, allow_unstable: true}\n"), "");
+  EXPECT_EQ(error_key(base + forces + "integrator: {timestep: 5.0e-5}\n"), "");
+  EXPECT_EQ(error_key(base + forces + "integrator: {timestep: 1.0e-4, allow_unstable: true}\n"), "");
 }
 
 TEST_F(LubricationScene, BadGapsAndModelsPointAtTheirKeys) {

@@ -107,9 +107,9 @@ TEST(TimestepRule, AutoTakesTenthOfTheViscousTimeWhenItIsTheSmallestAndAFixedSte
   const TimestepChoice automatic = choose_timestep(scales, std::nullopt, 0.8);
   EXPECT_NEAR(automatic.timestep, 0.8 * 0.1 * small_small, 1e-18);
   EXPECT_EQ(automatic.limiting_scale, lubrication->name);
-  // The fixed-step limit is tau_v itself (LAMMPS lubricate/poly oscillated at 1.8 tau_v).
+  // The fixed-step limit is tau_v / 2 (at tau_v the study's dense runs went wrong).
   ASSERT_TRUE(automatic.stable_limit.has_value());
-  EXPECT_NEAR(*automatic.stable_limit, small_small, 1e-15);
+  EXPECT_NEAR(*automatic.stable_limit, 0.5 * small_small, 1e-15);
   EXPECT_EQ(automatic.stable_limit_scale, lubrication->name);
 }
 

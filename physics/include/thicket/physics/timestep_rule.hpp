@@ -50,8 +50,9 @@ struct TimescaleInputs {
 //   dashpot time m_eff/gamma_n (if gamma_n > 0):       auto 0.1 of it, limit 2x (critical damping)
 //   drag time tau_drag = m_s/(3 pi eta_f d_s):         auto 0.1 of it, limit 2x
 //   viscous time tau_v (with lubrication), the smallest viscous_time over the species pairs:
-//                                                       auto 0.1 of it, limit 1x (LAMMPS
-//     lubricate/poly on the reference scene oscillated at dt = 1.8 tau_v, was stable at 0.9 tau_v)
+//                                                       auto 0.1 of it, limit 0.5x (at dt = tau_v
+//     the speed-accuracy study's dense runs were stable but eta_s, Z and P(theta) were off by
+//     20-90%; at 0.5 tau_v they agreed with 0.1 tau_v: docs/speed-accuracy.md)
 // With none of these (no forces) the flow time 1/gdot (or 1) with auto 1e-3 and no limit.
 [[nodiscard]] std::vector<Timescale> model_timescales(const TimescaleInputs& inputs);
 
