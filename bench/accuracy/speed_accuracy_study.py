@@ -74,7 +74,8 @@ def scene_yaml(scene, knobs, strain, warmup, seed, preset=None):
         accuracy = ""
     else:
         contact = ""
-        lubrication = "{}"
+        # gap_min is the scene's model choice (the regularisation), not the preset's.
+        lubrication = f"{{gap_min: {knobs['gap_min']:g}}}"
         integrator = "{timestep: auto}"
         accuracy = f"accuracy: {preset}\n"
     return f"""\
@@ -96,23 +97,46 @@ observers:
 """
 
 
+def run_status(out):
+    """The output's status attribute, or None when there is no readable output."""
+    try:
+        with h5py.File(out, "r") as f:
+            return str(f.attrs.get("status", ""))
+    except OSError:
+        return None
+
+
 def run_one(thicket, workdir, name, text):
-    """Runs one scene unless its output says complete; returns the paths."""
+    """Runs one scene unless its output is complete (a half-written one is redone); returns
+    (output, summary, why it did not complete or None)."""
     scene = os.path.join(workdir, f"{name}.yaml")
     out = os.path.join(workdir, f"{name}.h5")
     summary = os.path.join(workdir, f"{name}.summary.yaml")
-    if os.path.exists(out) and os.path.exists(summary):
-        try:
-            with h5py.File(out, "r") as f:
-                if f.attrs.get("status") == "complete":
-                    return out, summary
-        except OSError:
-            pass  # half-written: redo
+    refused = os.path.join(workdir, f"{name}.refused.txt")
     with open(scene, "w") as f:
         f.write(text)
+    if os.path.exists(summary) and run_status(out) == "complete":
+        return out, summary, None
+    if os.path.exists(refused) and open(refused).read().startswith(text):
+        return out, summary, open(refused).read()[len(text):]
     command = [thicket, "run", scene, "-o", out, "--overwrite", "--summary", summary, "--quiet"]
-    subprocess.run(command, check=True)
-    return out, summary
+    # The child's own CPU time (wait4), less disturbed by other jobs on the machine than its
+    # wall time; kept beside the output for the cost column.
+    log = os.path.join(workdir, f"{name}.log")
+    with open(log, "w") as stream:
+        process = subprocess.Popen(command, stdout=stream, stderr=stream)
+        _, code, usage = os.wait4(process.pid, 0)
+    with open(os.path.join(workdir, f"{name}.cpu"), "w") as f:
+        f.write(f"{usage.ru_utime + usage.ru_stime}\n")
+    if os.waitstatus_to_exitcode(code) == 0:
+        return out, summary, None
+    stderr = open(log).read()
+    status = run_status(out)
+    why = status if status and status.startswith("failed") else "refused: " + stderr.strip().splitlines()[-1]
+    if status is None:  # refused before any work: remember it, so a resumed study does not ask again
+        with open(refused, "w") as f:
+            f.write(text + why)
+    return out, summary, why
 
 
 def eq3(theta, a, b, c, beta):
@@ -152,6 +176,9 @@ def measure(out, summary_path, fraction=1.0):
         summary = yaml.safe_load(f)
     figures = {"wall_seconds": summary["run"]["wall_seconds"], "steps": summary["run"]["steps"],
                "dt": summary["run"]["dt"], "particles": summary["run"]["particles"]}
+    figures["particle_steps"] = figures["steps"] * figures["particles"]
+    cpu = summary_path.replace(".summary.yaml", ".cpu")
+    figures["cpu_seconds"] = float(open(cpu).read()) if os.path.exists(cpu) else math.nan
     with h5py.File(out, "r") as f:
         def series(group, name):
             values = f[f"observers/{group}/{name}"][()]
@@ -244,24 +271,36 @@ def main():
         for future in concurrent.futures.as_completed(futures):
             scene, label = futures[future]
             outputs[(scene, label)] = future.result()
-            print(f"[{time.time() - started:7.0f} s] done {scene} {label}", flush=True)
+            why = outputs[(scene, label)][2]
+            print(f"[{time.time() - started:7.0f} s] {scene} {label}: {why or 'complete'}", flush=True)
 
     results = {}
     for scene in scenes:
-        reference = measure(*outputs[(scene, "reference")])
-        base = measure(*outputs[(scene, "base")])
+        out, summary, why = outputs[(scene, "reference")]
+        if why:
+            print(f"{scene}: the reference did not complete ({why}); no errors for this scene", flush=True)
+            results[scene] = [{"label": "reference", "knob": None, "failed": why}]
+            continue
+        reference = measure(out, summary)
         entries = [{"label": "reference", "knob": None, "figures": reference}]
-        entries.append({"label": "base", "knob": "base", "figures": base, "errors": error_against(base, reference)})
-        for fraction in AVERAGING_FRACTIONS:
-            cut = measure(*outputs[(scene, "base")], fraction=fraction)
-            cut["wall_seconds"] = base["wall_seconds"] * (args.warmup + args.strain * fraction) / (args.warmup + args.strain)
-            entries.append({"label": f"averaging={args.strain * fraction:g}", "knob": "averaging", "figures": cut,
-                            "errors": error_against(cut, reference)})
-        for s, label, knob, value, settings in runs:
-            if s != scene or knob is None:
-                continue
-            figures = measure(*outputs[(scene, label)])
+
+        def add(label, knob, run_output, fraction=1.0):
+            out, summary, why = run_output
+            if why:
+                entries.append({"label": label, "knob": knob, "failed": why})
+                return None
+            figures = measure(out, summary, fraction)
             entries.append({"label": label, "knob": knob, "figures": figures, "errors": error_against(figures, reference)})
+            return figures
+
+        base = add("base", "base", outputs[(scene, "base")])
+        if base is not None:
+            for fraction in AVERAGING_FRACTIONS:
+                cut = add(f"averaging={args.strain * fraction:g}", "averaging", outputs[(scene, "base")], fraction)
+                cut["wall_seconds"] = base["wall_seconds"] * (args.warmup + args.strain * fraction) / (args.warmup + args.strain)
+        for s, label, knob, value, settings in runs:
+            if s == scene and knob is not None:
+                add(label, knob, outputs[(scene, label)])
         results[scene] = entries
 
     with open(os.path.join(args.workdir, "study.json"), "w") as f:
@@ -287,17 +326,24 @@ def write_markdown(args, results):
              "(the reference averages 1.5x as long). Errors are against the reference, with the combined "
              "standard error; Z is absolute, the rest relative. Cost is wall seconds of the run.", ""]
     for scene, entries in results.items():
+        if "failed" in entries[0]:
+            lines += [f"## {scene}", "", f"The reference run did not complete: {entries[0]['failed']}", ""]
+            continue
         ref = entries[0]["figures"]
         lines += [f"## {scene}", "",
                   f"Reference: eta_s {ref['eta_s'][0]:.4g} ± {ref['eta_s'][1]:.2g}, Z {ref['Z'][0]:.4g} ± {ref['Z'][1]:.2g}, "
                   f"mobilized {ref['mobilized_fraction'][0]:.4g}, <theta^2> {ref['theta_second_moment'][0]:.4g}, "
                   f"b {ref['b'][0]:.3g}, beta {ref['beta'][0]:.3g}; {ref['wall_seconds']:.0f} s, dt {ref['dt']:.3g}, "
                   f"max overlap {ref['max_overlap']:.3g}", "",
-                  "| run | wall s | dt | eta_s | Z | mobilized | <theta> | <theta^2> | b | beta | max overlap |",
-                  "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
+                  "| run | wall s | CPU s | particle-steps | dt | eta_s | Z | mobilized | <theta> | <theta^2> | b | beta | max overlap |",
+                  "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"]
         for entry in entries[1:]:
+            if "failed" in entry:
+                lines.append(f"| {entry['label']} | did not complete: {entry['failed'][:160]} |" + " |" * 11)
+                continue
             fig, err = entry["figures"], entry["errors"]
-            lines.append(f"| {entry['label']} | {fig['wall_seconds']:.0f} | {fig['dt']:.3g} | {fmt(err['eta_s'])} | "
+            lines.append(f"| {entry['label']} | {fig['wall_seconds']:.0f} | {fig['cpu_seconds']:.0f} | "
+                         f"{fig['particle_steps']:.3g} | {fig['dt']:.3g} | {fmt(err['eta_s'])} | "
                          f"{fmt(err['Z'], True)} | {fmt(err['mobilized_fraction'])} | {fmt(err['theta_mean'])} | "
                          f"{fmt(err['theta_second_moment'])} | {fmt(err['b'])} | {fmt(err['beta'])} | "
                          f"{fig['max_overlap']:.3g} |")
@@ -314,9 +360,12 @@ def plot(args, results):
                   ("mobilized_fraction", "|error| of the mobilized fraction"),
                   ("theta_second_moment", "|error| of <theta^2>"), ("b", "|error| of b"), ("beta", "|error| of beta")]
     for scene, entries in results.items():
+        entries = [e for e in entries if "failed" not in e]
+        if len(entries) < 2 or entries[1]["knob"] != "base":
+            continue
         fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
         base = entries[1]
-        knobs = sorted({e["knob"] for e in entries[2:] if e["knob"] != "preset"})
+        knobs = sorted({e["knob"] for e in entries[2:] if e["knob"] not in ("preset", "base")})
         for ax, (q, title) in zip(axes.flat, quantities):
             for knob in knobs:
                 chosen = [base] + [e for e in entries if e["knob"] == knob]
