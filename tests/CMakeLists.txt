@@ -28,3 +28,4 @@ thicket_add_test_folder(app thicket::app thicket::physics thicket::observers HDF
 # Script-driven tests (real command-line runs) live in tests/cli/.
 add_subdirectory(cli)
 add_subdirectory(validation)
+add_subdirectory(stability)

@@ -39,6 +39,7 @@ struct InitialState {
   std::vector<TangentialSpring> springs;  // the contact history of a restart
   const Settings* box_owner = nullptr;
   std::string box_key;
+  std::string box_remedy;  // what to change when the box is too small (for the error message)
 };
 
 InitialState packed_state(const Settings& scene, const Settings& particles, Facts& facts) {
@@ -67,6 +68,7 @@ InitialState packed_state(const Settings& scene, const Settings& particles, Fact
   state.box_size = Vec3::Constant(side);
   state.box_owner = &particles;
   state.box_key = "count";
+  state.box_remedy = "more particles or a lower volume_fraction";
   const auto seed = static_cast<std::uint64_t>(scene.integer("seed"));
   std::vector<Vec3> centres;
   const bool dilute = phi <= RandomInsertionPacker::reachable_volume_fraction;
@@ -109,6 +111,7 @@ InitialState explicit_state(const Settings& scene, const Settings& particles, Fa
   InitialState state;
   state.box_owner = &scene.section("box");
   state.box_key = "size";
+  state.box_remedy = "a larger box.size";
   state.box_size = state.box_owner->vector3("size");
   std::uint64_t id = 0;
   for (const Settings& item : particles.sections("explicit")) {
@@ -141,6 +144,7 @@ InitialState restart_state(const Settings& particles, Facts& facts) {
   }
   state.box_owner = &particles;
   state.box_key = "from";
+  state.box_remedy = "a larger system to start from";
   facts.emplace_back("particles", std::to_string(state.seeds.size()) + " (from " + path + ")");
   return state;
 }
@@ -290,7 +294,7 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
       initial.box_owner->fail(initial.box_key,
                               "a box at least " + number(needed) +
                                   " wide (twice the largest diameter plus the lubrication reach and the neighbour "
-                                  "skin) for periodic pair forces",
+                                  "skin) for periodic pair forces (use " + initial.box_remedy + ")",
                               "smallest side " + number(initial.box_size.minCoeff()));
     }
   }

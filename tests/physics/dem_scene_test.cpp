@@ -135,6 +135,19 @@ TEST_F(DemScene, AnInitialStateBeyondTheBlowUpBoundsIsAConfigError) {
   EXPECT_NE(last_message_.find("step 0"), std::string::npos) << last_message_;
 }
 
+TEST_F(DemScene, ABoxTooSmallForThePeriodicPairForcesSaysWhatToChange) {
+  // Two packed spheres (d = 1, 1.4) at phi = 0.07: a cube of side 3.04, below twice the
+  // neighbour cutoff 2 (1.4 + 0.15) = 3.1 of the contact term.
+  EXPECT_EQ(error_key(run + "particles: {count: 2}\nvolume_fraction: 0.07\nforces: {contact: {}}\n"),
+            "particles.count");
+  EXPECT_NE(last_message_.find("at least 3.1 wide"), std::string::npos) << last_message_;
+  EXPECT_NE(last_message_.find("more particles or a lower volume_fraction"), std::string::npos) << last_message_;
+  EXPECT_EQ(error_key(run + "particles: {explicit: [{position: [1, 1, 1], diameter: 1}]}\nbox: {size: [2.2, 5, 5]}\n"
+                            "forces: {contact: {}}\n"),
+            "box.size");
+  EXPECT_NE(last_message_.find("a larger box.size"), std::string::npos) << last_message_;
+}
+
 TEST_F(DemScene, ASceneWithoutPairTermsBuildsNoNeighbourList) {
   const auto module = make_dem_module(scene(run + "particles: {count: 30}\nvolume_fraction: 0.2\nforces: {drag: {}}\n"));
   EXPECT_EQ(module->neighbour_list(), nullptr);

@@ -28,12 +28,15 @@ observers do it (docs/observers.md), with two choices made for short series:
     sqrt(pieces): under the hypothesis tested (stationarity) the pieces are samples of the same
     process, and blocking the whole series reaches blocks twice or three times longer;
   - the error taken is the largest over the levels that still have >= 8 blocks, not the first
-    plateau, because these series are too short to reach one. A 16-strain run of the
-    friction_small scene (N = 250, phi = 0.5) showed that eta_s is correlated over ~0.5-1 strain
-    (the blocked error levels off only at blocks of 0.6-1.3 strain); with the 300-400 snapshots
-    of a 3-4 strain window, the last level (blocks of 0.3-0.4 strain) is still ~25% short of the
-    plateau. The 3 combined errors are then effectively ~2.4: a false alarm in ~2% of honest runs
-    (two-sided) per check, which the longer validation runs do not have.
+    plateau, because these series are too short to reach one. A 16-strain run (N = 250,
+    phi = 0.5, mu = 1e-4) showed that eta_s is correlated over ~0.5-1 strain (the blocked error
+    levels off only at blocks of 0.6-1.3 strain); with the 300-400 snapshots of a 3-4 strain
+    window, the last level (blocks of 0.3-0.4 strain) is still ~25% short of the plateau. The 3
+    combined errors are then effectively ~2.4: a false alarm in ~2% of honest runs (two-sided)
+    per check. The validation cases observe 7-20 strain units and come closer to the plateau.
+Two cases (gap_min_tiny, stokes_small) can afford only windows much shorter than that
+correlation strain, where blocking sees only the fast noise. Their drifts are judged against the
+drift of windows as long in a stationary reference run instead (compare_with_null, NULL_SIGMAS).
 """
 import argparse
 import copy
@@ -51,6 +54,10 @@ import yaml
 OVERLAP_BOUND = 0.1      # blow-up guard: delta <= 0.1 x the smaller diameter (docs/physics.md)
 HARD_SPHERE_MEAN = 0.02  # mean overlap / d_s of the hard-sphere regime (paper ~0.01, x2 margin)
 SIGMAS = 3.0             # combined standard errors allowed in the drift and stationarity checks
+# ... and rms drifts of a stationary reference for the short windows (compare_with_null): 3, widened
+# by 4/3 because the reference runs at the cheap parameters: over windows of 0.04 strain, a 0.3-strain
+# run at St = 1e-3 drifted 1.4x more (rms 9.7% in eta_s) than the St = 0.1 pre-shear (6.8%).
+NULL_SIGMAS = 4.0
 
 # Jamming points from the paper's Eq. 2, phi_J = Z_J / (Z_J + 2q) with q = 1.676, at the
 # isostatic contact numbers Z_J = 6 (frictionless, mu -> 0) and Z_J = 4 (mu -> infinity).
@@ -180,6 +187,7 @@ def check_stable(name, summary, out, wall, flow=True, null=None):
     if flow:
         checks.append(("eta_s", series["eta_s"], 2, "eta_s, halves"))
     window = series["strain"][-1] - series["strain"][0]
+    allowed = SIGMAS if null is None else NULL_SIGMAS
     for key, values, parts, label in checks:
         if null is None:
             first, last, combined = compare(values, parts, label)
@@ -187,9 +195,9 @@ def check_stable(name, summary, out, wall, flow=True, null=None):
             first, last, combined = compare_with_null(values, parts, label, null[key], window)
         figures[key] = (first, last, combined)
         if key == "energy":  # one-sided: only growth is a failure
-            assert last <= first + SIGMAS * combined, f"{name}: kinetic energy grows: {first} -> {last}"
+            assert last <= first + allowed * combined, f"{name}: kinetic energy grows: {first} -> {last}"
         else:
-            assert abs(last - first) <= SIGMAS * combined, f"{name}: eta_s not stationary: {first} vs {last}"
+            assert abs(last - first) <= allowed * combined, f"{name}: eta_s not stationary: {first} vs {last}"
     if flow:
         eta = summary["rheology"]["eta_s"]
         print(f"  eta_s = {eta['mean']:.4g} +- {eta['stderr']:.2g} (summary)")
@@ -203,7 +211,8 @@ def window_null(strain, values, window, parts):
     strain, values = np.asarray(strain), np.asarray(values)
     spacing = np.median(np.diff(strain))
     length = int(round(window / spacing)) + 1
-    assert length >= 2 * parts and len(values) >= 20 * length, "window_null: the reference run is too short"
+    # At least 10 disjoint windows, so that the rms is known to ~25% (1/sqrt(2 x 10)).
+    assert length >= 2 * parts and len(values) >= 10 * length, "window_null: the reference run is too short"
     drifts = []
     for start in range(0, len(values) - length + 1):
         pieces = np.array_split(values[start:start + length], parts)
@@ -226,19 +235,24 @@ def compare_with_null(series, parts, label, reference, window):
 # ------------------------------------------------------------------------------------------ scenes
 
 def suspension(count, phi, friction, *, stokes=0.1, stiffness=1.0e5, gap_min=1.0e-2, diameters=(1.0, 1.4),
-               strain=4.0, warmup=1.0, every=0.01, seed=3, timestep="auto", threads=1):
+               volume_ratio=None, strain=4.0, warmup=1.0, every=0.01, seed=3, timestep="auto", threads=1):
     """A dense suspension like configs/dense-frictional.yaml: contact + drag + lubrication `normal`.
 
     Defaults and why: St = 0.1 is the paper's reference Stokes number (docs/physics.md); k_n = 1e5
     keeps k_n / (sigma d_s) > 1000 for the stresses of these runs (docs/validation.md: 1e4 gave
     overlap shear thinning at phi = 0.55); gap_min = 1e-2 as in configs/dense-frictional.yaml
     (the auto step is 0.1 tau_v = 0.1 St gap_min / 9 and 1e-3 would cost 10x more); `timestep:
-    auto`, the step a user gets. Warm-up strain 1 covers the start-up transient from the packed,
-    affine initial state (the stress overshoot is over by strain ~0.5 at these phi).
+    auto`, the step a user gets. Warm-up strain 1: from the packed, affine start the trial runs
+    at phi = 0.45-0.55 with mu <= 0.5 showed no drift of eta_s after strain 1 (a 16-strain run,
+    module doc); at mu = 10 and phi = 0.5, eta_s was still falling at strain 2.5, so that case
+    sits at phi = 0.45, and the near-jamming cases warm up for 3.
     """
+    particles = {"count": count, "diameters": list(diameters)}
+    if volume_ratio is not None:
+        particles["volume_ratio"] = list(volume_ratio)
     return {
         "seed": seed,
-        "particles": {"count": count, "diameters": list(diameters)},
+        "particles": particles,
         "volume_fraction": phi,
         "flow": {"shear_rate": 1.0, "stokes_number": stokes},
         "forces": {
@@ -313,17 +327,25 @@ def check_timestep(name, summary, expected, rule):
 
 
 # ------------------------------------------------------------------------------------------- cases
-# Fast cases (label `stability`, the default suite): each 10-30 s on one core of the 2-core VM
+# Fast cases (label `stability`, the default suite): each 1-40 s on one core of the 2-core VM
 # of docs/stability.md. Validation cases (labels `validation;stability`): up to ~10 min each.
 # Friction 0.5 (configs/dense-frictional.yaml) where the friction is not the extreme tested.
 
+def below_jamming(phi, phi_j, at_most=None):
+    """Print (and with at_most, check) the distance to the jamming point of the paper's Eq. 2."""
+    print(f"  phi = {phi}: {phi_j - phi:.4f} below phi_J = {phi_j:.4f} (paper's Eq. 2)")
+    assert phi < phi_j and (at_most is None or phi_j - phi <= at_most)
+
+
 def friction_small(thicket, workdir):
     """mu = 1e-4 (practically frictionless) at phi = 0.54, 0.10 below phi_J(mu -> 0) = 0.642."""
+    below_jamming(0.54, PHI_J_FRICTIONLESS)
     stable_case(thicket, workdir, "friction_small", suspension(200, 0.54, 1.0e-4, strain=5.0, warmup=1.0))
 
 
 def friction_large(thicket, workdir):
     """mu = 10 at phi = 0.45, 0.094 below phi_J(mu -> infinity) = 0.544 (paper's Eq. 2)."""
+    below_jamming(0.45, PHI_J_INFINITE_FRICTION)
     stable_case(thicket, workdir, "friction_large", suspension(200, 0.45, 10.0, strain=5.0, warmup=1.0))
 
 
@@ -340,31 +362,32 @@ def stiff_contacts(thicket, workdir):
 
 # The two cases below are too expensive for a window of several strain units (the stress of
 # these suspensions is correlated over ~0.5-1 strain, module doc): they shear a cheap scene first
-# (presheared, strain 2.5, of which the last 1.5 are sampled every 5e-4), restart from it with the
+# (presheared, strain 2, of which the last 1 is sampled every 5e-4), restart from it with the
 # extreme parameter, and judge the drift of the short window against the drift of windows as
 # long in the cheap run (compare_with_null): a stationary suspension drifts that much anyway.
 # What they test is stability on the scale of the step: an explicit integration that went
 # unstable at a tiny viscous time would blow up within a few hundred steps, and the windows are
 # 1e5-1e6 steps.
 
-def gap_min_tiny(thicket, workdir, count=150, strain=0.01):
+def gap_min_tiny(thicket, workdir, count=150, strain=0.006, preshear=(2.0, 5.0e-4)):
     """lubrication gap_min = 1e-5: tau_v = St gap_min / 9 = 1.1e-7 and the auto step 1.1e-8, so
-    strain 0.01 already takes 9e5 steps. The first 20% of it (1.8e5 steps, 1.6e4 viscous times)
-    is the warm-up in which the new squeeze resistance, 1000x stronger at contact, takes over."""
+    strain 0.006 already takes 5.4e5 steps. The first 20% of it (1.1e5 steps, 1e4 viscous
+    times) is the warm-up in which the new squeeze resistance, 1000x stronger at contact, takes
+    over."""
     base = suspension(count, 0.50, 0.5)
-    start, null = presheared(thicket, workdir, base, 2.5, 1.0, 5.0e-4)
+    start, null = presheared(thicket, workdir, base, preshear[0], 1.0, preshear[1])
     scene = restarted(base, start, strain, 0.2 * strain, strain / 250)
     scene["forces"]["lubrication"]["gap_min"] = 1.0e-5
     _, summary = stable_case(thicket, workdir, "gap_min_tiny", scene, null=null)
     check_timestep("gap_min_tiny", summary, lubrication_step(0.1, 1.0e-5), "viscous time")
 
 
-def stokes_small(thicket, workdir, count=150, strain=0.05):
+def stokes_small(thicket, workdir, count=150, strain=0.05, preshear=(2.0, 5.0e-4)):
     """St = 1e-3: the auto step is 0.1 tau_v = 1.1e-7 (tau_v = St gap_min / 9), 9e6 steps per
     strain. The velocities relax to the 100x lighter inertia within the drag time
     St/18 = 5.6e-5: the warm-up (the first 20% of the window, strain 0.01) is 180 of them."""
     base = suspension(count, 0.50, 0.5)
-    start, null = presheared(thicket, workdir, base, 2.5, 1.0, 5.0e-4)
+    start, null = presheared(thicket, workdir, base, preshear[0], 1.0, preshear[1])
     scene = restarted(base, start, strain, 0.2 * strain, strain / 250)
     scene["flow"]["stokes_number"] = 1.0e-3
     _, summary = stable_case(thicket, workdir, "stokes_small", scene, null=null)
@@ -381,11 +404,13 @@ def stokes_large(thicket, workdir):
 
 
 def size_ratio_4(thicket, workdir):
-    """Diameters 1 and 4 at equal volumes: 64 small spheres per large one (512 + 8), phi = 0.5.
-    The neighbour cutoff is set by the large spheres (4 + reach + skin), the time step by the
-    small pair, and the box (10.2) is only 2.4 cutoffs wide, close to the smallest allowed."""
+    """Diameters 1 and 4, the large spheres holding 2/3 of the solid volume (volume_ratio [1, 2]:
+    32 small per large, 320 + 10; at equal volumes 64:1 would need 2x the spheres for as many
+    large ones), phi = 0.5. The neighbour cutoff is set by the large spheres (4 + reach + skin:
+    the cell grid has 2 cells a side and is searched whole), the time step by the small pair,
+    and the box (10.0) is only 1.2x the smallest allowed (8.5)."""
     stable_case(thicket, workdir, "size_ratio_4",
-                suspension(520, 0.50, 0.5, diameters=(1.0, 4.0), strain=4.0, warmup=1.0))
+                suspension(330, 0.50, 0.5, diameters=(1.0, 4.0), volume_ratio=(1.0, 2.0), strain=4.0, warmup=1.0))
 
 
 def pair_scene(speed, gap, forces, steps, every, box=10.0):
@@ -485,6 +510,52 @@ def two_spheres_packed(thicket, workdir):
             ["particles.count", "a box at least 3.17 wide", "smallest side 3.03", "more particles"])
     refused(thicket, workdir, "packing", dict(base, volume_fraction=0.5),
             ["volume_fraction", "smaller than two of the largest spheres", "lower volume_fraction"])
+
+
+# ------------------------------------------------------------------------------ validation cases
+# Labels `validation;stability`: minutes each.
+
+def friction_small_jamming(thicket, workdir):
+    """mu = 1e-4 at phi = 0.638, 0.004 below phi_J(mu -> 0) = 0.642 (paper's Eq. 2 with Z_J = 6),
+    near the packer's limit 0.64 (it starts with overlaps of up to 1%). k_n = 1e6, 10x the other
+    cases, because the stress is ~10x larger (eta_s ~ 100 at k_n = 1e5 gave overlaps of 3%): the
+    step t_c/50 = 1.02e-5 is then still about the lubrication's 1.11e-5, so it costs nothing."""
+    below_jamming(0.638, PHI_J_FRICTIONLESS, at_most=0.005)
+    stable_case(thicket, workdir, "friction_small_jamming",
+                suspension(500, 0.638, 1.0e-4, stiffness=1.0e6, strain=20.0, warmup=3.0))
+
+
+def friction_large_jamming(thicket, workdir):
+    """mu = 10 at phi = 0.540, 0.004 below phi_J(mu -> infinity) = 0.544 (Eq. 2 with Z_J = 4).
+    The stress builds up over the first ~2 strain units (eta_s from 15 to ~200 at N = 300 in a
+    trial), so the warm-up is 3; k_n = 1e6 as in friction_small_jamming."""
+    below_jamming(0.540, PHI_J_INFINITE_FRICTION, at_most=0.005)
+    stable_case(thicket, workdir, "friction_large_jamming",
+                suspension(500, 0.540, 10.0, stiffness=1.0e6, strain=20.0, warmup=3.0))
+
+
+def gap_min_tiny_long(thicket, workdir):
+    """gap_min_tiny over strain 0.1 (9e6 steps), judged against the drift of such windows in a
+    pre-shear of strain 5 (4 sampled every 5e-4)."""
+    gap_min_tiny(thicket, workdir, count=150, strain=0.1, preshear=(5.0, 5.0e-4))
+
+
+def stokes_small_long(thicket, workdir):
+    """stokes_small over strain 0.5 (4.5e6 steps), against a pre-shear of strain 9 (8 sampled
+    every 2e-3: twenty windows of 0.4)."""
+    stokes_small(thicket, workdir, count=150, strain=0.5, preshear=(9.0, 2.0e-3))
+
+
+def large_system(thicket, workdir):
+    """N = 50 000 (36 645 + 13 355) at phi = 0.5, mu = 0.5, 2 threads. At St = 0.1 the step (1.1e-5) would need
+    ~15 min per strain unit on the 2-core VM, so this case takes St = 1 and gap_min = 0.04:
+    the step is then the contact's t_c/50 = 1.02e-4 at k_n = 1e5 (0.1 tau_v = 4.4e-4), ~1e4
+    steps per strain; strain 1.5 with the last 1.0 observed every 0.01. The box is 42.5 d_s wide:
+    the neighbour grid, the Lees-Edwards images and the spatial order at a size the other cases
+    do not reach; at this N the stress fluctuates ~15x less than at N = 250, so the drift checks
+    are the sharpest of all cases."""
+    stable_case(thicket, workdir, "large_system",
+                suspension(50000, 0.50, 0.5, stokes=1.0, gap_min=0.04, strain=1.5, warmup=0.5, threads=2))
 
 
 def main():
