@@ -113,10 +113,15 @@ def run_one(thicket, workdir, name, text):
     out = os.path.join(workdir, f"{name}.h5")
     summary = os.path.join(workdir, f"{name}.summary.yaml")
     refused = os.path.join(workdir, f"{name}.refused.txt")
+    same_scene = os.path.exists(scene) and open(scene).read() == text
     with open(scene, "w") as f:
         f.write(text)
-    if os.path.exists(summary) and run_status(out) == "complete":
+    status = run_status(out)
+    if os.path.exists(summary) and status == "complete":
         return out, summary, None
+    # A run that blew up does so again (same scene, same seed); one killed mid-way is redone.
+    if same_scene and status and status.startswith("failed"):
+        return out, summary, status
     if os.path.exists(refused) and open(refused).read().startswith(text):
         return out, summary, open(refused).read()[len(text):]
     command = [thicket, "run", scene, "-o", out, "--overwrite", "--summary", summary, "--quiet"]
@@ -297,7 +302,9 @@ def main():
         if base is not None:
             for fraction in AVERAGING_FRACTIONS:
                 cut = add(f"averaging={args.strain * fraction:g}", "averaging", outputs[(scene, "base")], fraction)
-                cut["wall_seconds"] = base["wall_seconds"] * (args.warmup + args.strain * fraction) / (args.warmup + args.strain)
+                share = (args.warmup + args.strain * fraction) / (args.warmup + args.strain)
+                for key in ("wall_seconds", "cpu_seconds", "particle_steps"):
+                    cut[key] = base[key] * share
         for s, label, knob, value, settings in runs:
             if s == scene and knob is not None:
                 add(label, knob, outputs[(scene, label)])

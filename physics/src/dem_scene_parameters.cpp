@@ -152,7 +152,12 @@ std::vector<ParameterSpec> dem_scene_parameters() {
 }
 
 ScenePreset dem_accuracy_preset() {
-  // PROVISIONAL values, replaced by the study's once it has run.
+  // From the speed-accuracy study (docs/speed-accuracy.md, bench/accuracy/speed_accuracy_study.py;
+  // gdot = 1, St = 0.04, gap_min 1e-2, phi 0.55-0.60, mu 1e-4 and 0.5): the lubrication model is
+  // by far the largest error (`normal` gives eta_s 2.5-8x low), then k_n (1e5 against 1e6: Z
+  // 0.3 low at mu = 0.5) and gap_max (0.05 against 0.1: eta_s ~20% low at mu = 1e-4). The step
+  // makes no measurable difference from 0.1 to 0.5 tau_v (safety 1 to 5) and is wrong at tau_v.
+  // Stiffness is in the units of the scene (eta_f gdot d_s with the defaults).
   const auto values = [](const std::string& safety, const std::string& stiffness, const std::string& gap_max,
                          const std::string& model) {
     return std::vector<PresetValue>{
@@ -164,11 +169,14 @@ ScenePreset dem_accuracy_preset() {
   };
   return ScenePreset{
       "accuracy",
-      "speed against accuracy in one word (docs/speed-accuracy.md)",
+      "speed against accuracy in one word, with the errors and costs measured in docs/speed-accuracy.md",
       {
-          {"fast", "the cheapest setting", values("5", "1e4", "0.025", "normal")},
-          {"balanced", "the paper's error bars", values("5", "1e5", "0.05", "normal")},
-          {"accurate", "the study's reference", values("2", "1e6", "0.1", "full")},
+          {"fast", "squeeze-only lubrication: P(theta) within a few %, but eta_s several times low",
+           values("5", "1e5", "0.05", "normal")},
+          {"balanced", "within the paper's error bars of the study's reference at the lowest cost found",
+           values("5", "1e6", "0.1", "full")},
+          {"accurate", "the study's reference: a 2.5x smaller step than balanced",
+           values("2", "1e6", "0.1", "full")},
       }};
 }
 
