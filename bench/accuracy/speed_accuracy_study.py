@@ -355,8 +355,39 @@ def write_markdown(args, results):
                          f"{fmt(err['theta_second_moment'])} | {fmt(err['b'])} | {fmt(err['beta'])} | "
                          f"{fig['max_overlap']:.3g} |")
         lines.append("")
+    lines += knob_effects(results)
     with open(os.path.join(args.workdir, "study.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
+
+
+def knob_effects(results):
+    """What each knob changes on its own: the run against the base run (not the reference),
+    for eta_s (relative) and Z (absolute), one column per scene."""
+    scenes = list(results)
+    lines = ["## The effect of each knob on its own (against the base run)", "",
+             "eta_s relative and Z absolute change from the base run, with the combined standard error.", "",
+             "| run | " + " | ".join(scenes) + " |", "|---|" + "---:|" * len(scenes)]
+    labels = []
+    for entries in results.values():
+        for e in entries[2:]:
+            if e["label"] not in labels:
+                labels.append(e["label"])
+    for label in labels:
+        cells = []
+        for scene in scenes:
+            entries = {e["label"]: e for e in results[scene]}
+            base, run = entries.get("base"), entries.get(label)
+            if not base or "failed" in base or not run:
+                cells.append("")
+            elif "failed" in run:
+                cells.append("failed" if run["failed"].startswith("failed") else "refused")
+            else:
+                (e1, s1), (e0, s0) = run["figures"]["eta_s"], base["figures"]["eta_s"]
+                (z1, t1), (z0, t0) = run["figures"]["Z"], base["figures"]["Z"]
+                cells.append(f"{100 * (e1 / e0 - 1):+.0f} ± {100 * math.hypot(s1, s0) / e0:.0f}%, "
+                             f"{z1 - z0:+.2f} ± {math.hypot(t1, t0):.2f}")
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
+    return lines + [""]
 
 
 def plot(args, results):
