@@ -57,6 +57,10 @@ KNOBS = {
     "model": ["full"],
     "count": [250, 1000],
 }
+# Combinations that could undercut `balanced` (full model, k_n 1e6, gap_max 0.1, safety 5):
+# the step is already at its limit and k_n costs nothing while lubrication sets the step, so
+# the one cheaper candidate is the shorter lubrication range.
+CANDIDATES = {"full-k1e6-gapmax0.05": {"stiffness": 1e6, "model": "full", "gap_max": 0.05}}
 # The averaging strain is measured without new runs: the base run's series, cut short.
 AVERAGING_FRACTIONS = [0.25, 0.5]
 
@@ -262,6 +266,8 @@ def main():
             for value in KNOBS[knob]:
                 runs.append((scene, f"{knob}={value:g}" if not isinstance(value, str) else f"{knob}={value}", knob,
                              value, BASE | {knob: value}))
+        for name, change in CANDIDATES.items():
+            runs.append((scene, f"candidate={name}", "candidate", name, BASE | change))
         for preset in presets:
             runs.append((scene, f"preset={preset}", "preset", preset, BASE))
     started = time.time()
@@ -403,7 +409,7 @@ def plot(args, results):
             continue
         fig, axes = plt.subplots(2, 3, figsize=(13, 7.5))
         base = entries[1]
-        knobs = sorted({e["knob"] for e in entries[2:] if e["knob"] not in ("preset", "base")})
+        knobs = sorted({e["knob"] for e in entries[2:] if e["knob"] not in ("preset", "base", "candidate")})
         for ax, (q, title) in zip(axes.flat, quantities):
             for knob in knobs:
                 chosen = [base] + [e for e in entries if e["knob"] == knob]
