@@ -8,6 +8,7 @@ packages=(
   libboost-dev libboost-program-options-dev libboost-graph-dev libboost-filesystem-dev
   libeigen3-dev libhdf5-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
   python3-numpy python3-h5py python3-matplotlib python3-scipy python3-yaml python3-networkx
+  openmpi-bin
 )
 
 missing=()

@@ -16,6 +16,8 @@
 #include "thicket/app/graph_command.hpp"
 #include "thicket/app/option_parsing.hpp"
 #include "thicket/app/progress_bar.hpp"
+#include "thicket/app/scene_setup.hpp"
+#include "thicket/app/sweep_command.hpp"
 #include "thicket/framework/component_docs.hpp"
 #include "thicket/framework/config_error.hpp"
 #include "thicket/framework/plugin_loader.hpp"
@@ -39,38 +41,16 @@ constexpr const char* usage_text =
     "  thicket validate SCENE.yaml [--set key.path=value ...]\n"
     "  thicket list [--markdown] [--plugin LIB.so ...]\n"
     "  thicket graph OUT.h5 [--snapshot K|last] (--format graphml|dot -o FILE | --stats [--subnetwork S])\n"
+    "  thicket sweep SWEEP.yaml [--jobs N]   (or: mpirun -np K thicket sweep SWEEP.yaml)\n"
     "  thicket --help | --version\n"
     "\n"
     "  run        run the scene; writes one HDF5 file (layout: docs/output-format.md)\n"
     "  validate   check the scene and print what it would run, without running it\n"
     "  list       every scene key, force term, observer and trigger, with types, defaults,\n"
     "             bounds and docs (--markdown: docs/config-reference.md)\n"
-    "  graph      export a stored contact network of a finished run, or print its analyses\n";
-
-// The built-ins, added by explicit calls: no static self-registration.
-void register_builtins(Registry& registry) {
-  physics::register_components(registry);
-  observers::register_builtin_observers(registry);
-}
-
-std::vector<SceneOverride> parse_overrides(const std::vector<std::string>& arguments) {
-  std::vector<SceneOverride> overrides;
-  overrides.reserve(arguments.size());
-  for (const std::string& argument : arguments) overrides.push_back(parse_override(argument));
-  return overrides;
-}
-
-// Loads the plugins a scene names into the registry; a failure points at the plugins entry.
-void load_plugins(const std::string& scene_file, const std::vector<SceneOverride>& overrides,
-                  PluginLibraries& plugins, Registry& registry) {
-  for (const ScenePlugin& plugin : scene_plugins(scene_file, overrides)) {
-    try {
-      plugins.load(plugin.path, registry);
-    } catch (const std::exception& error) {
-      throw ConfigError(plugin.where, plugin.key_path, "a loadable thicket plugin", error.what());
-    }
-  }
-}
+    "  graph      export a stored contact network of a finished run, or print its analyses\n"
+    "  sweep      run a grid of scenes from a base scene, one HDF5 file per point and an index;\n"
+    "             points already complete are skipped (docs/sweeps.md)\n";
 
 std::string default_output_path(const Scene& scene, const std::string& command_line_output) {
   if (!command_line_output.empty()) return command_line_output;
@@ -220,6 +200,7 @@ int run_command_line(const std::vector<std::string>& arguments, std::ostream& ou
     if (command == "validate") return command_run(rest, out, err, true);
     if (command == "list") return command_list(rest, out);
     if (command == "graph") return graph_command(rest, out, err);
+    if (command == "sweep") return sweep_command(rest, out, err);
     err << "thicket: unknown command '" << command << "'\n" << usage_text;
     return exit_bad_input;
   } catch (const ConfigError& error) {

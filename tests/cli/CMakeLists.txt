@@ -44,6 +44,17 @@ foreach(case IN ITEMS rheology_and_coordination_agree force_distribution_is_norm
   set_tests_properties(cli.observers.${case} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
 endforeach()
 
+# `thicket sweep` (tests/cli/sweep_tests.py): grid, resume, a killed point redone, a bad point
+# refused before any work, and the points split over `mpirun -np 2` (openmpi-bin from Debian).
+foreach(case IN ITEMS sweep_runs_resumes_and_redoes_half_written sweep_killed_mid_point_is_resumed
+                      sweep_with_a_bad_point_runs_nothing sweep_under_mpirun_splits_the_points)
+  add_test(NAME cli.${case}
+           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_tests.py ${case}
+                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()
+
 # scripts/plot.py on real outputs: the PNGs it announces exist, missing data is skipped with a message.
 foreach(case IN ITEMS plots_every_figure_of_a_full_run skips_what_the_file_does_not_have)
   add_test(NAME cli.plot.${case}

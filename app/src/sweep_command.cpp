@@ -1,0 +1,236 @@
+#include "thicket/app/sweep_command.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/file.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <stdexcept>
+
+#include <boost/program_options.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include "thicket/app/command_line.hpp"
+#include "thicket/app/option_parsing.hpp"
+#include "thicket/app/scene_setup.hpp"
+#include "thicket/framework/hdf5_output.hpp"
+#include "thicket/framework/sweep_plan.hpp"
+
+extern char** environ;
+
+namespace thicket::app {
+namespace po = boost::program_options;
+namespace fs = std::filesystem;
+namespace {
+
+// This process's share of the points under an MPI launcher. The points never talk to each
+// other, so thicket links no MPI library: it reads the rank and size that mpirun gives each
+// process (Open MPI's OMPI_COMM_WORLD_*, or PMI_* of MPICH and Slurm-style launchers).
+struct LaunchShare {
+  int rank = 0;
+  int size = 1;
+};
+
+LaunchShare launch_share() {
+  for (const auto& [rank_name, size_name] : {std::pair{"OMPI_COMM_WORLD_RANK", "OMPI_COMM_WORLD_SIZE"},
+                                             std::pair{"PMI_RANK", "PMI_SIZE"}}) {
+    const char* rank = std::getenv(rank_name);
+    const char* size = std::getenv(size_name);
+    if (rank != nullptr && size != nullptr) {
+      LaunchShare share{std::atoi(rank), std::atoi(size)};
+      if (share.size >= 1 && share.rank >= 0 && share.rank < share.size) return share;
+    }
+  }
+  return {};
+}
+
+struct PointFiles {
+  std::string output;
+  std::string summary;
+  std::string log;
+};
+
+PointFiles files_of(const SweepPlan& plan, const SweepPoint& point) {
+  const fs::path folder(plan.output_dir);
+  return {(folder / (point.name + ".h5")).string(), (folder / (point.name + ".summary.yaml")).string(),
+          (folder / (point.name + ".log")).string()};
+}
+
+// How a point stands, from its own files: only a file whose status says complete, with its
+// summary beside it, counts as done; anything else (absent, killed mid-run, unreadable) is redone.
+std::string point_status(const PointFiles& files) {
+  if (!fs::exists(files.output)) return "pending";
+  try {
+    const Hdf5Input input(files.output);
+    const std::string status = input.attribute_text("/", "status");
+    if (status == "complete") return fs::exists(files.summary) ? "complete" : "incomplete (no summary)";
+    if (status.rfind("failed", 0) == 0) return status;
+    return "incomplete (" + status + ")";
+  } catch (const std::exception&) {
+    return "incomplete (unreadable: being written, or killed)";
+  }
+}
+
+// index.yaml, rewritten whole under a lock by whoever finishes a point: each writer reads every
+// point's status from its files inside the lock, so the last writer's view is complete.
+void write_index(const SweepPlan& plan) {
+  const fs::path folder(plan.output_dir);
+  const std::string lock_path = (folder / "index.lock").string();
+  const int lock = ::open(lock_path.c_str(), O_CREAT | O_RDWR, 0644);
+  if (lock < 0) throw std::runtime_error("cannot open " + lock_path);
+  ::flock(lock, LOCK_EX);
+  YAML::Emitter index;
+  index << YAML::BeginMap;
+  index << YAML::Key << "sweep" << YAML::Value << fs::absolute(plan.file).string();
+  index << YAML::Key << "base" << YAML::Value << fs::absolute(plan.base_scene).string();
+  index << YAML::Key << "keys" << YAML::Value << YAML::Flow << plan.keys;
+  index << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
+  for (const SweepPoint& point : plan.points) {
+    const PointFiles files = files_of(plan, point);
+    index << YAML::BeginMap;
+    index << YAML::Key << "name" << YAML::Value << point.name;
+    index << YAML::Key << "output" << YAML::Value << fs::path(files.output).filename().string();
+    index << YAML::Key << "summary" << YAML::Value << fs::path(files.summary).filename().string();
+    index << YAML::Key << "status" << YAML::Value << point_status(files);
+    index << YAML::Key << "set" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (const SceneOverride& override_ : point.overrides) {
+      index << YAML::Key << override_.key_path << YAML::Value << YAML::Load(override_.value);
+    }
+    index << YAML::EndMap << YAML::EndMap;
+  }
+  index << YAML::EndSeq << YAML::EndMap;
+  const fs::path temporary = folder / ("index.yaml." + std::to_string(::getpid()));
+  {
+    std::ofstream file(temporary);
+    file << index.c_str() << "\n";
+  }
+  fs::rename(temporary, folder / "index.yaml");
+  ::flock(lock, LOCK_UN);
+  ::close(lock);
+}
+
+// Every point's scene, loaded as `thicket run` would load it, before anything runs.
+void validate_points(const SweepPlan& plan) {
+  for (const SweepPoint& point : plan.points) {
+    PluginLibraries plugins;
+    Registry registry;
+    register_builtins(registry);
+    try {
+      load_plugins(plan.base_scene, point.overrides, plugins, registry);
+      (void)load_scene(plan.base_scene, point.overrides, registry);
+    } catch (const ConfigError& error) {
+      // Name the point and, when the grid wrote the faulty key, where the sweep file says so.
+      for (std::size_t k = 0; k < point.where.size(); ++k) {
+        const std::string& key = plan.keys[k];
+        if (error.key_path() == key || error.key_path().rfind(key + ".", 0) == 0 ||
+            key.rfind(error.key_path() + ".", 0) == 0) {
+          throw ConfigError(point.where[k], "grid." + key, error.expected(),
+                            error.got() + " (" + point.name + ", in " + plan.base_scene + ")");
+        }
+      }
+      throw ConfigError(error.where(), error.key_path(), error.expected(), error.got() + " (" + point.name + ")");
+    }
+  }
+}
+
+// `thicket run` of one point in a child process, its output going to the point's log.
+pid_t start_point(const SweepPlan& plan, const SweepPoint& point, const std::string& self) {
+  const PointFiles files = files_of(plan, point);
+  std::vector<std::string> arguments{"thicket", "run", plan.base_scene, "-o", files.output, "--overwrite",
+                                     "--quiet", "--summary", files.summary};
+  for (const SceneOverride& override_ : point.overrides) {
+    arguments.push_back("--set");
+    arguments.push_back(override_.key_path + "=" + override_.value);
+  }
+  std::vector<char*> argv;
+  for (std::string& argument : arguments) argv.push_back(argument.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, files.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  pid_t child = 0;
+  const int failed = posix_spawn(&child, self.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (failed != 0) throw std::runtime_error("cannot start " + self + " for " + point.name);
+  return child;
+}
+
+}  // namespace
+
+int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
+  po::options_description options("thicket sweep options");
+  int jobs = 1;
+  options.add_options()("help,h", "show this help")(
+      "jobs,j", po::value(&jobs)->default_value(1), "points run at once by this process (each one thread)");
+  std::string sweep_file;
+  const po::variables_map vm = parse_with_positional(arguments, options, sweep_file);
+  if (vm.count("help") != 0u) {
+    out << options << "\n";
+    return exit_ok;
+  }
+  if (sweep_file.empty()) {
+    err << "thicket sweep: missing SWEEP.yaml\n";
+    return exit_bad_input;
+  }
+  if (jobs < 1) {
+    err << "thicket sweep: --jobs must be at least 1, got " << jobs << "\n";
+    return exit_bad_input;
+  }
+
+  // Every point is checked before any runs: a mistake anywhere in the grid stops the sweep here.
+  const SweepPlan plan = read_sweep_plan(sweep_file);
+  validate_points(plan);
+  fs::create_directories(plan.output_dir);
+  const LaunchShare share = launch_share();
+  const std::string self = fs::read_symlink("/proc/self/exe").string();
+
+  std::vector<const SweepPoint*> to_run;
+  std::size_t already = 0;
+  for (std::size_t k = 0; k < plan.points.size(); ++k) {
+    if (static_cast<int>(k % static_cast<std::size_t>(share.size)) != share.rank) continue;
+    if (point_status(files_of(plan, plan.points[k])) == "complete") {
+      ++already;
+    } else {
+      to_run.push_back(&plan.points[k]);
+    }
+  }
+  write_index(plan);
+  out << "thicket sweep: " << plan.points.size() << " points in " << plan.output_dir;
+  if (share.size > 1) out << "; rank " << share.rank << " of " << share.size;
+  out << ": " << already << " already complete, " << to_run.size() << " to run, " << jobs << " at a time\n";
+  out.flush();
+
+  std::map<pid_t, const SweepPoint*> running;
+  std::size_t next = 0, failures = 0;
+  while (next < to_run.size() || !running.empty()) {
+    while (next < to_run.size() && running.size() < static_cast<std::size_t>(jobs)) {
+      const SweepPoint* point = to_run[next++];
+      running.emplace(start_point(plan, *point, self), point);
+    }
+    int status = 0;
+    const pid_t done = ::waitpid(-1, &status, 0);
+    if (done < 0) break;
+    const auto found = running.find(done);
+    if (found == running.end()) continue;
+    const SweepPoint& point = *found->second;
+    running.erase(found);
+    const std::string outcome = point_status(files_of(plan, point));
+    if (outcome != "complete") ++failures;
+    out << "thicket sweep: " << point.name << ": " << outcome << "\n";
+    out.flush();
+    write_index(plan);
+  }
+  write_index(plan);
+  out << "thicket sweep: done here; " << failures << " of " << to_run.size() << " run by this process did not complete"
+      << " (index: " << (fs::path(plan.output_dir) / "index.yaml").string() << ")\n";
+  return failures == 0 ? exit_ok : exit_run_failed;
+}
+
+}  // namespace thicket::app

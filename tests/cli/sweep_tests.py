@@ -1,0 +1,174 @@
+#!/usr/bin/python3
+"""End-to-end tests of `thicket sweep` (docs/sweeps.md), run as a user would run it.
+
+  sweep_tests.py CASE --thicket BIN --source DIR --workdir DIR
+"""
+import os
+import re
+import shutil
+import signal
+import subprocess
+import time
+
+import case_runner
+import h5py
+import numpy as np
+import yaml
+
+BASE = """\
+seed: 4
+particles: {count: 100, diameters: [1.0, 1.4]}
+volume_fraction: 0.3
+flow: {shear_rate: 1.0, stokes_number: 0.1}
+forces:
+  contact: {stiffness: 1.0e4}
+  drag: {}
+run: {strain: 0.1}
+observers:
+  - {type: rheology, every: {strain: 0.02}}
+"""
+
+SWEEP = """\
+base: base.yaml
+output: points
+grid:
+  forces.contact.friction: [0.0, 0.5]
+  volume_fraction: [0.2, 0.3]
+set: {run.strain: 0.1}
+"""
+
+
+class Context:
+    def __init__(self, thicket, source, workdir):
+        self.thicket = thicket
+        self.source = source
+        self.workdir = workdir
+
+    def path(self, *names):
+        return os.path.join(self.workdir, *names)
+
+    def write(self, name, text):
+        with open(self.path(name), "w") as f:
+            f.write(text)
+        return self.path(name)
+
+    def run(self, *args, expect=0, launcher=()):
+        result = subprocess.run([*launcher, self.thicket, *args], cwd=self.workdir, capture_output=True, text=True,
+                                timeout=280)
+        if expect is not None and result.returncode != expect:
+            raise AssertionError(f"{' '.join(result.args)} exited {result.returncode}, expected {expect}\n"
+                                 f"stdout:\n{result.stdout}\nstderr:\n{result.stderr}")
+        return result
+
+    def index(self):
+        with open(self.path("points", "index.yaml")) as f:
+            return yaml.safe_load(f)
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
+
+
+def statuses(ctx):
+    return {p["name"]: p["status"] for p in ctx.index()["points"]}
+
+
+def sweep_runs_resumes_and_redoes_half_written(ctx):
+    """Four points, two at a time; each is exactly `thicket run base --set ...`; a second call runs
+    nothing; a point whose file says it is not complete, or is missing, is run again."""
+    ctx.write("base.yaml", BASE)
+    sweep = ctx.write("sweep.yaml", SWEEP)
+    first = ctx.run("sweep", sweep, "--jobs", "2")
+    print(first.stdout)
+    index = ctx.index()
+    check(index["keys"] == ["forces.contact.friction", "volume_fraction"], index["keys"])
+    check(len(index["points"]) == 4, index)
+    check(all(p["status"] == "complete" for p in index["points"]), index)
+    # The grid in order, the last key fastest, and each point's file holds its own scene.
+    expected = [(0.0, 0.2), (0.0, 0.3), (0.5, 0.2), (0.5, 0.3)]
+    for point, (mu, phi) in zip(index["points"], expected):
+        check(point["set"]["forces.contact.friction"] == mu and point["set"]["volume_fraction"] == phi, point)
+        with h5py.File(ctx.path("points", point["output"]), "r") as f:
+            scene = yaml.safe_load(f["scene"][()].decode())
+        check(scene["forces"]["contact"]["friction"] == mu and scene["volume_fraction"] == phi, scene)
+    # A point is the same run as `thicket run` with the same overrides (same seed, same bits).
+    ctx.run("run", "base.yaml", "-o", "direct.h5", "--quiet", "--set", "forces.contact.friction=0.5",
+            "--set", "volume_fraction=0.2", "--set", "run.strain=0.1")
+    with h5py.File(ctx.path("direct.h5"), "r") as a, h5py.File(ctx.path("points", "point-0002.h5"), "r") as b:
+        check(np.array_equal(a["final/position"][()], b["final/position"][()]), "point-0002 differs from thicket run")
+
+    # Resume: nothing to do, nothing touched.
+    stamps = {name: os.path.getmtime(ctx.path("points", f"{name}.h5")) for name in statuses(ctx)}
+    second = ctx.run("sweep", sweep)
+    check("4 already complete, 0 to run" in second.stdout, second.stdout)
+    check(stamps == {name: os.path.getmtime(ctx.path("points", f"{name}.h5")) for name in stamps}, "a file was rewritten")
+
+    # A file that does not say complete (a run killed mid-way leaves status "running") is redone,
+    # and so is a missing one; the others are kept.
+    with h5py.File(ctx.path("points", "point-0001.h5"), "a") as f:
+        f.attrs["status"] = "running"
+    os.remove(ctx.path("points", "point-0003.h5"))
+    third = ctx.run("sweep", sweep, "--jobs", "2")
+    check("2 already complete, 2 to run" in third.stdout, third.stdout)
+    check(all(s == "complete" for s in statuses(ctx).values()), statuses(ctx))
+    check(os.path.getmtime(ctx.path("points", "point-0000.h5")) == stamps["point-0000"], "a complete point was redone")
+
+
+def sweep_killed_mid_point_is_resumed(ctx):
+    """SIGKILL of the sweep and its running point: the next call redoes that point, never trusts it."""
+    ctx.write("base.yaml", BASE.replace("strain: 0.1", "strain: 3.0"))
+    sweep = ctx.write("sweep.yaml", SWEEP.replace("set: {run.strain: 0.1}\n", "set: {run.strain: 3.0}\n")
+                      .replace("volume_fraction: [0.2, 0.3]", "volume_fraction: [0.3]"))
+    process = subprocess.Popen([ctx.thicket, "sweep", sweep], cwd=ctx.workdir, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, start_new_session=True)
+    first = ctx.path("points", "point-0000.h5")
+    deadline = time.time() + 60
+    while not os.path.exists(first) and time.time() < deadline:
+        time.sleep(0.05)
+    time.sleep(0.5)
+    os.killpg(process.pid, signal.SIGKILL)
+    process.wait()
+    check(os.path.exists(first), "the first point never started")
+    with h5py.File(first, "r") as f:
+        check(f.attrs["status"] != "complete", "the killed point claims to be complete")
+    result = ctx.run("sweep", sweep)
+    check("0 already complete, 2 to run" in result.stdout, result.stdout)
+    check(all(s == "complete" for s in statuses(ctx).values()), statuses(ctx))
+
+
+def sweep_with_a_bad_point_runs_nothing(ctx):
+    """A value of the grid the scene schema refuses stops the sweep before any point runs, and the
+    message points at the value in the sweep file."""
+    ctx.write("base.yaml", BASE)
+    sweep = ctx.write("sweep.yaml", SWEEP.replace("[0.0, 0.5]", "[0.0, -1]"))
+    result = ctx.run("sweep", sweep, expect=1)
+    line = result.stderr.strip().splitlines()[-1]
+    match = re.match(r"^(?P<file>[^:]+):(?P<line>\d+):(?P<column>\d+): (?P<key>[^:]+): expected (?P<rest>.+)$", line)
+    check(match is not None, result.stderr)
+    check(match["file"].endswith("sweep.yaml") and match["line"] == "4" and match["column"] == "34", line)
+    check(match["key"] == "grid.forces.contact.friction", line)
+    check("point-0002" in line, line)
+    check(not os.path.exists(ctx.path("points")), "points were written before the mistake was reported")
+
+
+def sweep_under_mpirun_splits_the_points(ctx):
+    """`mpirun -np 2 thicket sweep` with no other change: each rank runs the points of its parity."""
+    mpirun = shutil.which("mpirun")
+    check(mpirun is not None, "mpirun is not installed (scripts/ensure_dependencies.sh installs openmpi-bin)")
+    ctx.write("base.yaml", BASE)
+    sweep = ctx.write("sweep.yaml", SWEEP)
+    launcher = [mpirun, "-np", "2", "--oversubscribe"]
+    if os.geteuid() == 0:
+        launcher.append("--allow-run-as-root")
+    result = ctx.run("sweep", sweep, launcher=launcher)
+    print(result.stdout)
+    check(result.stdout.count("rank 0 of 2") == 1 and result.stdout.count("rank 1 of 2") == 1, result.stdout)
+    check(all(s == "complete" for s in statuses(ctx).values()), statuses(ctx))
+    # Each point ran once: four completion lines in all, from the two ranks together.
+    done = re.findall(r"point-(\d{4}): complete", result.stdout)
+    check(sorted(done) == ["0000", "0001", "0002", "0003"], result.stdout)
+
+
+if __name__ == "__main__":
+    case_runner.main(globals(), Context)
