@@ -248,6 +248,9 @@ def main():
     parser.add_argument("--seed", type=int, default=3)
     parser.add_argument("--presets", default=",".join(PRESETS),
                         help="accuracy presets to run as thicket sets them (empty: none)")
+    parser.add_argument("--long-presets", default="balanced",
+                        help="presets also run with 3x the averaging strain, to resolve their error "
+                             "below the base run's statistical error (empty: none)")
     args = parser.parse_args()
     if not os.path.exists(args.thicket):
         subprocess.run([os.path.join(root, "scripts/ensure_dependencies.sh")], check=False)
@@ -270,6 +273,8 @@ def main():
             runs.append((scene, f"candidate={name}", "candidate", name, BASE | change))
         for preset in presets:
             runs.append((scene, f"preset={preset}", "preset", preset, BASE))
+        for preset in [p for p in args.long_presets.split(",") if p]:
+            runs.append((scene, f"preset={preset}-long", "preset", preset, BASE | {"strain_factor": 3.0}))
     started = time.time()
     outputs = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
