@@ -40,6 +40,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_subdirectory(framework)
 add_subdirectory(physics)
 add_subdirectory(graphs)
+add_subdirectory(analysis)
 add_subdirectory(observers)
 add_subdirectory(app)
 

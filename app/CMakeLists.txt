@@ -7,7 +7,7 @@ set_target_properties(thicket_app PROPERTIES EXPORT_NAME app OUTPUT_NAME thicket
 target_include_directories(thicket_app PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(thicket_app
   PUBLIC thicket::framework thicket::physics thicket::observers
-  PRIVATE thicket_warnings Boost::program_options)
+  PRIVATE thicket_warnings Boost::program_options thicket::analysis)
 
 add_executable(thicket src/main.cpp)
 target_link_libraries(thicket PRIVATE thicket_app thicket_warnings)

@@ -16,7 +16,7 @@ install(TARGETS thicket_framework thicket_physics thicket_graphs thicket_observe
 
 # The command line and its private library (no headers, not exported: plugins do not link it).
 # The installed executable finds the libraries through its RPATH $ORIGIN/../lib.
-install(TARGETS thicket thicket_app
+install(TARGETS thicket thicket_app thicket_analysis
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -22,6 +22,8 @@ thicket_add_test_folder(framework thicket::framework HDF5::HDF5)
 add_subdirectory(framework/plugin_fixtures)
 thicket_add_test_folder(physics thicket::physics)
 thicket_add_test_folder(graphs thicket::graphs)
+# fit_command is tested here too, beside the fits it prints.
+thicket_add_test_folder(analysis thicket::analysis thicket::app)
 thicket_add_test_folder(observers thicket::observers thicket::physics)
 thicket_add_test_folder(app thicket::app thicket::physics thicket::observers HDF5::HDF5)
 

@@ -13,6 +13,7 @@
 
 #include <boost/program_options.hpp>
 
+#include "thicket/app/fit_command.hpp"
 #include "thicket/app/graph_command.hpp"
 #include "thicket/app/option_parsing.hpp"
 #include "thicket/app/progress_bar.hpp"
@@ -41,6 +42,7 @@ constexpr const char* usage_text =
     "  thicket validate SCENE.yaml [--set key.path=value ...]\n"
     "  thicket list [--markdown] [--plugin LIB.so ...]\n"
     "  thicket graph OUT.h5 [--snapshot K|last] (--format graphml|dot -o FILE | --stats [--subnetwork S])\n"
+    "  thicket fit KIND DATA.csv [options]   (kinds: thicket fit --help)\n"
     "  thicket sweep SWEEP.yaml [--jobs N]   (or: mpirun -np K thicket sweep SWEEP.yaml)\n"
     "  thicket --help | --version\n"
     "\n"
@@ -49,6 +51,7 @@ constexpr const char* usage_text =
     "  list       every scene key, force term, observer and trigger, with types, defaults,\n"
     "             bounds and docs (--markdown: docs/config-reference.md)\n"
     "  graph      export a stored contact network of a finished run, or print its analyses\n"
+    "  fit        fit one of the paper's relations (Eqs. 1-4) to a CSV file; YAML out (docs/fits.md)\n"
     "  sweep      run a grid of scenes from a base scene, one HDF5 file per point and an index;\n"
     "             points already complete are skipped (docs/sweeps.md)\n";
 
@@ -200,6 +203,7 @@ int run_command_line(const std::vector<std::string>& arguments, std::ostream& ou
     if (command == "validate") return command_run(rest, out, err, true);
     if (command == "list") return command_list(rest, out);
     if (command == "graph") return graph_command(rest, out, err);
+    if (command == "fit") return fit_command(rest, out, err);
     if (command == "sweep") return sweep_command(rest, out, err);
     err << "thicket: unknown command '" << command << "'\n" << usage_text;
     return exit_bad_input;
