@@ -13,6 +13,7 @@
 #include "thicket/analysis/csv_table.hpp"
 #include "thicket/analysis/errors.hpp"
 #include "thicket/app/command_line.hpp"
+#include "thicket/app/sweep_table.hpp"
 #include "thicket/analysis/paper_fits.hpp"
 
 namespace thicket::app {
@@ -49,7 +50,10 @@ constexpr FitKind fit_kinds[] = {
 
 std::string usage_text() {
   std::ostringstream text;
-  text << "usage: thicket fit KIND DATA.csv [options]\n\nkinds (default columns X,Y[,ERR]):\n";
+  text << "usage: thicket fit KIND DATA.csv|SWEEP_OUTPUT/index.yaml [options]\n"
+          "  (a sweep index is read as a table of its complete points: the numeric grid keys and every\n"
+          "   summary figure, means as rheology.eta_s with rheology.eta_s.stderr; docs/sweeps.md)\n\n"
+          "kinds (default columns X,Y[,ERR]):\n";
   for (const FitKind& kind : fit_kinds) text << "  " << kind.name << " (" << kind.columns << ")\n      " << kind.summary << "\n";
   return text.str();
 }
@@ -260,7 +264,11 @@ int fit(const std::vector<std::string>& arguments, std::ostream& out) {
     throw UsageError("--columns expects X,Y or X,Y,ERR, got '" + o.columns + "'");
   }
 
-  const analysis::CsvTable table = analysis::CsvTable::read_file(file);
+  // A sweep's index.yaml is read as the table of its complete points (sweep_table.hpp).
+  const bool sweep_index = file.size() > 5 && file.compare(file.size() - 5, 5, ".yaml") == 0;
+  std::istringstream sweep_rows(sweep_index ? sweep_table_csv(file) : std::string());
+  const analysis::CsvTable table =
+      sweep_index ? analysis::CsvTable::parse(sweep_rows, file) : analysis::CsvTable::read_file(file);
   YAML::Emitter yaml;
   yaml.SetDoublePrecision(10);
   yaml << YAML::BeginMap;

@@ -98,6 +98,10 @@ def sweep_runs_resumes_and_redoes_half_written(ctx):
     with h5py.File(ctx.path("direct.h5"), "r") as a, h5py.File(ctx.path("points", "point-0002.h5"), "r") as b:
         check(np.array_equal(a["final/position"][()], b["final/position"][()]), "point-0002 differs from thicket run")
 
+    # The fits read the sweep's index directly: one row per complete point.
+    fit = ctx.run("fit", "viscosity", "points/index.yaml", "--columns", "volume_fraction,rheology.eta_s")
+    check(yaml.safe_load(fit.stdout)["rows"] == 4, fit.stdout)
+
     # Resume: nothing to do, nothing touched.
     stamps = {name: os.path.getmtime(ctx.path("points", f"{name}.h5")) for name in statuses(ctx)}
     second = ctx.run("sweep", sweep)
