@@ -120,22 +120,26 @@ def sweep_runs_resumes_and_redoes_half_written(ctx):
 
 
 def sweep_killed_mid_point_is_resumed(ctx):
-    """SIGKILL of the sweep and its running point: the next call redoes that point, never trusts it."""
-    ctx.write("base.yaml", BASE.replace("strain: 0.1", "strain: 3.0"))
-    sweep = ctx.write("sweep.yaml", SWEEP.replace("set: {run.strain: 0.1}\n", "set: {run.strain: 3.0}\n")
-                      .replace("volume_fraction: [0.2, 0.3]", "volume_fraction: [0.3]"))
+    """SIGKILL of the sweep and its running point: the next call redoes that point, never trusts it.
+    The first call's points are far too long to finish (strain 1e4), so the kill always lands
+    mid-point; the second call, with the strain cut to 0.1, must run both points."""
+    ctx.write("base.yaml", BASE)
+    long_sweep = SWEEP.replace("volume_fraction: [0.2, 0.3]", "volume_fraction: [0.3]")
+    sweep = ctx.write("sweep.yaml", long_sweep.replace("set: {run.strain: 0.1}", "set: {run.strain: 10000}"))
     process = subprocess.Popen([ctx.thicket, "sweep", sweep], cwd=ctx.workdir, stdout=subprocess.PIPE,
                                stderr=subprocess.PIPE, start_new_session=True)
     first = ctx.path("points", "point-0000.h5")
     deadline = time.time() + 60
     while not os.path.exists(first) and time.time() < deadline:
         time.sleep(0.05)
-    time.sleep(0.5)
+    time.sleep(1.0)  # well into the run: the file holds its header and status
     os.killpg(process.pid, signal.SIGKILL)
     process.wait()
     check(os.path.exists(first), "the first point never started")
     with h5py.File(first, "r") as f:
-        check(f.attrs["status"] != "complete", "the killed point claims to be complete")
+        check(f.attrs["status"] == "running", f"the killed point says {f.attrs['status']!r}")
+    check(not os.path.exists(ctx.path("points", "point-0001.h5")), "the second point started with --jobs 1")
+    ctx.write("sweep.yaml", long_sweep)
     result = ctx.run("sweep", sweep)
     check("0 already complete, 2 to run" in result.stdout, result.stdout)
     check(all(s == "complete" for s in statuses(ctx).values()), statuses(ctx))
