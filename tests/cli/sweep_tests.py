@@ -136,8 +136,17 @@ def sweep_killed_mid_point_is_resumed(ctx):
     os.killpg(process.pid, signal.SIGKILL)
     process.wait()
     check(os.path.exists(first), "the first point never started")
-    with h5py.File(first, "r") as f:
-        check(f.attrs["status"] == "running", f"the killed point says {f.attrs['status']!r}")
+    # The killed child lets go of its HDF5 file lock only once the kernel has reaped it.
+    for _ in range(200):
+        try:
+            with h5py.File(first, "r") as f:
+                status = f.attrs["status"]
+            break
+        except (BlockingIOError, OSError):
+            time.sleep(0.05)
+    else:
+        raise AssertionError(f"{first} stayed locked 10 s after the kill")
+    check(status == "running", f"the killed point says {status!r}")
     check(not os.path.exists(ctx.path("points", "point-0001.h5")), "the second point started with --jobs 1")
     ctx.write("sweep.yaml", long_sweep)
     result = ctx.run("sweep", sweep)
