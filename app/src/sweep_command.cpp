@@ -68,7 +68,7 @@ std::string point_status(const PointFiles& files) {
   if (!fs::exists(files.output)) return "pending";
   try {
     const Hdf5Input input(files.output);
-    const std::string status = input.attribute_text("/", "status");
+    std::string status = input.attribute_text("/", "status");
     if (status == "complete") return fs::exists(files.summary) ? "complete" : "incomplete (no summary)";
     if (status.rfind("failed", 0) == 0) return status;
     return "incomplete (" + status + ")";
