@@ -142,10 +142,6 @@ TriggerPtr after_strain(double strain) { return std::make_unique<AfterStrain>(st
 TriggerPtr all_of(std::vector<TriggerPtr> triggers) { return std::make_unique<AllOf>(std::move(triggers)); }
 TriggerPtr any_of(std::vector<TriggerPtr> triggers) { return std::make_unique<AnyOf>(std::move(triggers)); }
 
-std::int64_t first_step_reaching(double strain, const StepRate& rate) {
-  return steps_to_strain(strain, Clock{}, rate);
-}
-
 std::int64_t steps_to_strain(double strain, const Clock& clock, const StepRate& rate) {
   if (rate.strain_per_step <= 0.0) return Trigger::never;
   const auto steps =

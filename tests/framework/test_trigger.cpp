@@ -78,12 +78,12 @@ TEST(Trigger, JumpingWalkMatchesStepByStepForCombinations) {
 TEST(Trigger, StrainTriggersNeverFireWithoutFlow) {
   const StepRate still{1e-3, 0.0};
   EXPECT_EQ(every_strain(0.1)->steps_until_next(Clock{}, still), Trigger::never);
-  EXPECT_EQ(first_step_reaching(1.0, still), Trigger::never);
+  EXPECT_EQ(steps_to_strain(1.0, Clock{}, still), Trigger::never);
 }
 
-TEST(Trigger, FirstStepReachingUsesToleranceNotTruncation) {
-  EXPECT_EQ(first_step_reaching(0.3, StepRate{0.1, 0.1}), 3);
-  EXPECT_EQ(first_step_reaching(0.35, StepRate{0.1, 0.1}), 4);
+TEST(Trigger, StepsToStrainUsesToleranceNotTruncation) {
+  EXPECT_EQ(steps_to_strain(0.3, Clock{}, StepRate{0.1, 0.1}), 3);
+  EXPECT_EQ(steps_to_strain(0.35, Clock{}, StepRate{0.1, 0.1}), 4);
 }
 
 }  // namespace

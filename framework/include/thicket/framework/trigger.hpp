@@ -38,10 +38,8 @@ using TriggerPtr = std::unique_ptr<Trigger>;
 [[nodiscard]] TriggerPtr all_of(std::vector<TriggerPtr> triggers);
 [[nodiscard]] TriggerPtr any_of(std::vector<TriggerPtr> triggers);
 
-// The first step index at or after which the clock has reached `strain` (exact integer
-// arithmetic with a relative tolerance, so 0.1 + 0.1 + 0.1 strain lands on the right step).
-[[nodiscard]] std::int64_t first_step_reaching(double strain, const StepRate& rate);
-// Steps of `rate` from `clock` until it first reaches `strain` (same tolerance); 0 when it has.
+// Steps of `rate` from `clock` until it first reaches `strain`; 0 when it has. Exact integer
+// arithmetic with a relative tolerance, so 0.1 + 0.1 + 0.1 strain lands on the right step.
 [[nodiscard]] std::int64_t steps_to_strain(double strain, const Clock& clock, const StepRate& rate);
 
 }  // namespace thicket
