@@ -7,7 +7,7 @@
 namespace thicket::physics {
 
 AdaptiveTimestep::AdaptiveTimestep(AdaptiveTimestepSettings settings)
-    : settings_(settings), timestep_(settings.ceiling) {
+    : settings_(settings) {
   if (!(settings_.ceiling > 0.0) || !std::isfinite(settings_.ceiling)) {
     throw std::invalid_argument("AdaptiveTimestep: the ceiling must be positive and finite");
   }
@@ -18,6 +18,8 @@ AdaptiveTimestep::AdaptiveTimestep(AdaptiveTimestepSettings settings)
     throw std::invalid_argument("AdaptiveTimestep: negative halvings or increase interval");
   }
 }
+
+double AdaptiveTimestep::timestep() const { return std::ldexp(settings_.ceiling, -halvings_); }
 
 bool AdaptiveTimestep::update(double step_fraction, const Clock& clock) {
   // A non-finite state is not a reason to change the step: the guard names it.
@@ -36,10 +38,9 @@ bool AdaptiveTimestep::update(double step_fraction, const Clock& clock) {
     --halvings;
   }
   if (halvings == halvings_) return false;
-  const double next = std::ldexp(settings_.ceiling, -halvings);
-  changes_.push_back(TimestepChange{clock, timestep_, next, step_fraction});
+  const double previous = timestep();
   halvings_ = halvings;
-  timestep_ = next;
+  changes_.push_back(TimestepChange{clock, previous, timestep(), step_fraction});
   last_change_step_ = clock.step;
   return true;
 }

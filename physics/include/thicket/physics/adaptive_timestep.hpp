@@ -39,7 +39,7 @@ class AdaptiveTimestep {
  public:
   explicit AdaptiveTimestep(AdaptiveTimestepSettings settings);
 
-  [[nodiscard]] double timestep() const { return timestep_; }
+  [[nodiscard]] double timestep() const;
   [[nodiscard]] const AdaptiveTimestepSettings& settings() const { return settings_; }
   // After a step of timestep() that moved the particles by at most step_fraction of their
   // diameters (relative to the flow): true when the size changes for the next step.
@@ -48,7 +48,6 @@ class AdaptiveTimestep {
 
  private:
   AdaptiveTimestepSettings settings_;
-  double timestep_;
   int halvings_ = 0;
   std::int64_t last_change_step_ = 0;
   std::vector<TimestepChange> changes_;
