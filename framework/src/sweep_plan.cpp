@@ -1,5 +1,6 @@
 #include "thicket/framework/sweep_plan.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -33,6 +34,47 @@ std::string point_name(std::size_t index) {
   std::ostringstream name;
   name << "point-" << std::setw(4) << std::setfill('0') << index;
   return name.str();
+}
+
+// Appends the Cartesian product of one grid block (a map of key: [values]), the last key fastest
+// (as nested loops in file order), numbering the points after those already in the plan.
+void add_block(SweepPlan& plan, const std::string& file, const YAML::Node& block, const std::string& path,
+               const std::vector<SceneOverride>& common) {
+  std::vector<std::string> keys;
+  std::vector<std::vector<YAML::Node>> values;
+  std::vector<std::vector<SourceLocation>> places;
+  for (const auto& entry : block) {
+    const std::string key = entry.first.as<std::string>();
+    if (!entry.second.IsSequence() || entry.second.size() == 0) {
+      throw ConfigError(at(file, entry.second), path + "." + key, "a non-empty list of values", describe(entry.second));
+    }
+    keys.push_back(key);
+    if (std::find(plan.keys.begin(), plan.keys.end(), key) == plan.keys.end()) plan.keys.push_back(key);
+    values.emplace_back();
+    places.emplace_back();
+    for (const auto& value : entry.second) {
+      values.back().push_back(value);
+      places.back().push_back(at(file, value));
+    }
+  }
+  std::size_t count = 1;
+  for (const auto& list : values) count *= list.size();
+  for (std::size_t index = 0; index < count; ++index) {
+    SweepPoint point;
+    point.name = point_name(plan.points.size());
+    point.overrides = common;
+    std::size_t rest = index;
+    std::vector<std::size_t> digits(values.size());
+    for (std::size_t k = values.size(); k-- > 0;) {
+      digits[k] = rest % values[k].size();
+      rest /= values[k].size();
+    }
+    for (std::size_t k = 0; k < values.size(); ++k) {
+      point.overrides.push_back({keys[k], as_text(values[k][digits[k]])});
+      point.where.push_back(places[k][digits[k]]);
+    }
+    plan.points.push_back(std::move(point));
+  }
 }
 
 }  // namespace
@@ -80,43 +122,21 @@ SweepPlan read_sweep_plan(const std::string& file) {
   }
 
   const YAML::Node grid = root["grid"];
-  if (!grid || !grid.IsMap() || grid.size() == 0) {
-    throw ConfigError(grid ? at(file, grid) : SourceLocation{file, 1, 1}, "grid",
-                      "a map of key.path: [values] (at least one key)", grid ? describe(grid) : "no grid");
+  const std::string grid_shape = "a map of key.path: [values] (at least one key), or a list of such maps";
+  if (!grid || !(grid.IsMap() || grid.IsSequence()) || grid.size() == 0) {
+    throw ConfigError(grid ? at(file, grid) : SourceLocation{file, 1, 1}, "grid", grid_shape,
+                      grid ? describe(grid) : "no grid");
   }
-  std::vector<std::vector<YAML::Node>> values;
-  std::vector<std::vector<SourceLocation>> places;
-  for (const auto& entry : grid) {
-    const std::string key = entry.first.as<std::string>();
-    if (!entry.second.IsSequence() || entry.second.size() == 0) {
-      throw ConfigError(at(file, entry.second), "grid." + key, "a non-empty list of values", describe(entry.second));
+  if (grid.IsMap()) {
+    add_block(plan, file, grid, "grid", common);
+  } else {
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+      const std::string path = "grid[" + std::to_string(k) + "]";
+      if (!grid[k].IsMap() || grid[k].size() == 0) {
+        throw ConfigError(at(file, grid[k]), path, "a map of key.path: [values] (at least one key)", describe(grid[k]));
+      }
+      add_block(plan, file, grid[k], path, common);
     }
-    plan.keys.push_back(key);
-    values.emplace_back();
-    places.emplace_back();
-    for (const auto& value : entry.second) {
-      values.back().push_back(value);
-      places.back().push_back(at(file, value));
-    }
-  }
-  // The Cartesian product, the last key fastest (as nested loops in file order).
-  std::size_t count = 1;
-  for (const auto& list : values) count *= list.size();
-  for (std::size_t index = 0; index < count; ++index) {
-    SweepPoint point;
-    point.name = point_name(index);
-    point.overrides = common;
-    std::size_t rest = index;
-    std::vector<std::size_t> digits(values.size());
-    for (std::size_t k = values.size(); k-- > 0;) {
-      digits[k] = rest % values[k].size();
-      rest /= values[k].size();
-    }
-    for (std::size_t k = 0; k < values.size(); ++k) {
-      point.overrides.push_back({plan.keys[k], as_text(values[k][digits[k]])});
-      point.where.push_back(places[k][digits[k]]);
-    }
-    plan.points.push_back(std::move(point));
   }
   return plan;
 }

@@ -65,6 +65,38 @@ TEST_F(SweepPlanTest, TheGridIsTheCartesianProductWithTheLastKeyFastest) {
   EXPECT_EQ(plan.points[2].where[0].column, 12);
 }
 
+TEST_F(SweepPlanTest, AListOfGridsIsTheUnionOfTheirProductsInOrder) {
+  // A volume-fraction range per friction coefficient, as the paper's sweeps need.
+  const SweepPlan plan = read_sweep_plan(write(
+      "base: base.yaml\n"
+      "grid:\n"
+      "  - {mu: [0.001], phi: [0.60, 0.62, 0.64]}\n"
+      "  - {mu: [1.0], phi: [0.55, 0.57]}\n"
+      "  - {clm: [10, 20]}\n"));
+  ASSERT_EQ(plan.points.size(), 7u);
+  EXPECT_EQ(plan.keys, (std::vector<std::string>{"mu", "phi", "clm"}));
+  const auto values = [&](std::size_t point) {
+    std::string text;
+    for (const SceneOverride& o : plan.points[point].overrides) text += o.key_path + "=" + o.value + " ";
+    return text;
+  };
+  EXPECT_EQ(values(0), "mu=0.001 phi=0.60 ");
+  EXPECT_EQ(values(2), "mu=0.001 phi=0.64 ");
+  EXPECT_EQ(values(3), "mu=1.0 phi=0.55 ");
+  EXPECT_EQ(values(4), "mu=1.0 phi=0.57 ");
+  EXPECT_EQ(values(6), "clm=20 ");
+  EXPECT_EQ(plan.points[6].name, "point-0006");
+  EXPECT_EQ(plan.points[4].where[1].line, 4);  // phi 0.57 is written on line 4
+
+  ConfigError error = error_of("base: base.yaml\ngrid:\n  - {a: [1]}\n  - {b: 2}\n");
+  EXPECT_EQ(error.key_path(), "grid[1].b");
+  EXPECT_EQ(error.where().line, 4);
+  error = error_of("base: base.yaml\ngrid:\n  - {a: [1]}\n  - [1, 2]\n");
+  EXPECT_EQ(error.key_path(), "grid[1]");
+  error = error_of("base: base.yaml\ngrid: []\n");
+  EXPECT_EQ(error.key_path(), "grid");
+}
+
 TEST_F(SweepPlanTest, MistakesNameTheFileLineAndKey) {
   ConfigError error = error_of("base: base.yaml\ngrid: {a: []}\n");
   EXPECT_EQ(error.key_path(), "grid.a");

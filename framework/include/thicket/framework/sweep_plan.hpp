@@ -22,11 +22,13 @@ struct SweepPoint {
 //     forces.contact.friction: [1.0e-4, 0.1, 1]
 //     volume_fraction: [0.50, 0.55]
 //   set: {run.strain: 12}            # optional: the same overrides for every point
+// `grid` may also be a list of such maps: the union of their products, in list order (e.g. a
+// different range of volume_fraction for each friction coefficient).
 struct SweepPlan {
   std::string file;         // the sweep file, as given
   std::string base_scene;   // resolved against the sweep file's folder
   std::string output_dir;   // resolved against the sweep file's folder
-  std::vector<std::string> keys;  // the grid's key paths, in file order
+  std::vector<std::string> keys;  // the grid's key paths, in order of first appearance
   std::vector<SweepPoint> points;
 };
 
