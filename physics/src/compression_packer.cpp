@@ -45,18 +45,30 @@ CompressedPacking CompressionPacker::pack(std::span<const double> given_diameter
   const OverlapRelaxation relaxation(settings);
   std::vector<double> radii(diameters.size());
   for (std::size_t k = 0; k < radii.size(); ++k) radii[k] = 0.5 * scale * diameters[k];
-  const double growth = std::cbrt(1.02);
+  // Growth in steps of 2% in volume fraction; a step whose relaxation does not converge is
+  // taken back and retried at half the size, down to 0.1%, so that the last per cent before
+  // the target (near and above jamming, where FIRE converges slowly) is approached gently.
+  double volume_step = 1.02;
+  std::vector<Vec3> relaxed = centres;
   while (scale < 1.0) {
-    scale = std::min(1.0, scale * growth);
+    const double previous_scale = scale;
+    scale = std::min(1.0, scale * std::cbrt(volume_step));
     for (std::size_t k = 0; k < radii.size(); ++k) radii[k] = 0.5 * scale * diameters[k];
     const RelaxationResult result = relaxation.relax(centres, radii, box);
     if (!result.converged) {
+      if (volume_step > 1.0 + 2.0 * minimum_growth_step) {
+        scale = previous_scale;
+        centres = relaxed;
+        volume_step = 1.0 + 0.5 * (volume_step - 1.0);
+        continue;
+      }
       std::ostringstream message;
       message << "the growing packing jammed at volume fraction " << target * scale * scale * scale
               << " (largest overlap " << result.max_overlap_fraction << " of a diameter after "
               << result.iterations << " relaxation steps)";
       throw PackingError(message.str());
     }
+    relaxed = centres;
     packing.max_overlap_fraction = result.max_overlap_fraction;
   }
   // Below jamming the overlaps can go to zero; above it they stay. Take what a bounded polish

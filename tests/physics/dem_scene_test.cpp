@@ -71,7 +71,7 @@ TEST_F(DemScene, DenseCountsAreGrownAndStartWithinTheOverlapTolerance) {
 TEST_F(DemScene, CrossKeyMistakesPointAtTheKey) {
   EXPECT_EQ(error_key(run + "particles: {count: 100}\n"), "volume_fraction");
   EXPECT_EQ(error_key(run + "particles: {count: 100}\nvolume_fraction: 0.7\n"), "volume_fraction");
-  EXPECT_NE(last_message_.find("0.64"), std::string::npos) << last_message_;
+  EXPECT_NE(last_message_.find("0.65"), std::string::npos) << last_message_;
   EXPECT_EQ(error_key(run + "particles: {count: 100, density: 2}\nvolume_fraction: 0.3\nflow: {stokes_number: 0.1}\n"),
             "flow.stokes_number");
   EXPECT_EQ(error_key(run + "particles: {count: 100}\nvolume_fraction: 0.3\nflow: {shear_rate: 0, stokes_number: 0.1}\n"),
