@@ -1,0 +1,26 @@
+# The base scene of the reduced reproduction of the seed paper (docs/reproduction.md): a sheared
+# suspension of 500 bidisperse spheres (diameters 1 : 1.4, equal volumes), Hookean contacts with
+# Coulomb friction, full regularised lubrication and Stokes drag, Lees-Edwards shear at rate 1.
+# Stokes number rho gdot d^2 / eta_f = 0.04 (< 1, as the paper requires). The `balanced` preset
+# (docs/speed-accuracy.md) sets k_n = 1e6, the full lubrication model with gap_max = 0.1 and the
+# step (5 x 0.1 tau_v, adapting); gap_min = 0.01 is the regularisation, a model choice.
+# The sweep (sweep.yaml) sets friction, volume_fraction and the critical load per point.
+accuracy: balanced
+seed: 1
+particles: {count: 500, diameters: [1.0, 1.4], density: 0.04}
+volume_fraction: 0.55
+flow: {shear_rate: 1.0}
+forces:
+  contact: {friction: 0.5}
+  lubrication: {gap_min: 1.0e-2}
+  drag: {}
+integrator: {timestep: auto}
+# 1 strain unit of warm-up, then 6 of averaging (the paper: >= 10; docs/reproduction.md says
+# what the shorter average costs in precision).
+run: {strain: 7.0}
+observers:
+  - {type: rheology, every: {strain: 0.02}, after: {strain: 1.0}}
+  - {type: coordination, every: {strain: 0.02}, after: {strain: 1.0}}
+  # P(theta) of the total normal force (the paper's), a snapshot every 0.1 strain as in the paper.
+  - {type: force_distribution, every: {strain: 0.1}, after: {strain: 1.0}, bins: 60, theta_max: 6.0}
+  - {type: mobilization, every: {strain: 0.1}, after: {strain: 1.0}}
