@@ -63,3 +63,13 @@ foreach(case IN ITEMS plots_every_figure_of_a_full_run skips_what_the_file_does_
                    --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/plot.${case})
   set_tests_properties(cli.plot.${case} PROPERTIES LABELS cli TIMEOUT 300)
 endforeach()
+
+# scripts/paper_figures.py on a tiny real sweep (tests/cli/paper_figures_tests.py): every figure
+# and table is written, and the tables hold what the points' summaries say.
+foreach(case IN ITEMS draws_every_figure_and_tables_of_what_the_points_measured refuses_what_is_not_a_sweep_index)
+  add_test(NAME cli.paper_figures.${case}
+           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paper_figures_tests.py ${case}
+                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/paper_figures.${case})
+  set_tests_properties(cli.paper_figures.${case} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()

@@ -1,0 +1,533 @@
+#!/usr/bin/python3
+"""Figs. 1a, 1b, 2 (with inset), 3, 4a-c and Table 1 of the seed paper from sweep outputs.
+
+  /usr/bin/python3 scripts/paper_figures.py SWEEP_INDEX [SWEEP_INDEX ...] [-o FOLDER] [--thicket BIN]
+
+SWEEP_INDEX is the index.yaml of a `thicket sweep` (e.g. configs/paper-small/results/index.yaml).
+Only the sweep's outputs are read: each complete point's HDF5 file (its resolved /scene says what
+the point is: friction, volume fraction, critical load, shear rate, fluid viscosity, diameters)
+and its summary (means and blocked standard errors). Points without a critical load make the
+friction series (Figs. 1-3, 4a); points with one make the CLM scan (Figs. 4b, c).
+
+Every fit is made by `thicket fit` (the project's C++ fits, docs/fits.md), on CSV files this
+script writes into FOLDER/fits/; a fit that fails is reported in the tables, not hidden.
+
+  Fig. 1a  eta_s(phi) per mu with Eq. 1 fits (p = -2)            -> phi_J(mu), alpha(mu)
+  Fig. 1b  Z(phi) per mu, the lines used to extrapolate Z_J      -> Z_J(mu) for mu <= 0.75
+  Fig. 2   phi_J(mu), Z_J(mu); inset Z_J against phi_J with Eq. 2 -> q
+  Fig. 3   Z_J - Z against phi_J - phi, log-log, with power laws   -> n (two regimes)
+  Fig. 4a  P(theta) of the point nearest jamming per mu, Eq. 3 fits -> Table 1
+  Fig. 4b  P(theta) in the CLM scan at phi = 0.54 at each stress, with the low- and high-mu fits
+  Fig. 4c  frictional fraction f(sigma/sigma*) per phi, with Eq. 4 from both fits -> alpha
+Writes FOLDER/fig1a.png ... fig4c.png, FOLDER/table1.md (Table 1), FOLDER/measurements.md (our
+phi_J, Z_J, q, n, Table 1 and alpha beside the paper's) and FOLDER/measurements.json.
+FOLDER defaults to figures/ beside the (first) index. Exit 0 when everything was drawn, 1 for
+bad input (no index, no complete point), 2 when some figure or fit could not be made (the
+message says which; the rest is still written).
+"""
+import argparse
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only, no display
+import h5py  # noqa: E402
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import yaml  # noqa: E402
+
+# The seed paper's numbers (force-chains-paper.tex), for the comparison tables.
+PAPER = {
+    "phi_J_low_mu": 0.65, "phi_J_high_mu": 0.57, "q": 1.676, "n_low": 0.96, "n_high": 0.32,
+    "alpha_clm": 1.85,
+    "table1": {"mu = 1e-4": (1.12, 0.54, 33.0, 1.0), "mu -> infinity": (1.12, 0.0, None, 1.0),
+               "amorphous smooth spheres (Blair et al. 2001)": (1.5, 0.59, 3.1, 1.21)},
+}
+Z_J_WINDOW = 0.011        # the paper's extrapolation window phi_J - phi <= 0.011
+Z_J_MAX_MU = 0.75         # the paper does not extrapolate Z_J above mu = 0.75
+DEFICIT_CROSSOVER = 0.06  # Fig. 3: n ~ 1 below delta phi ~ 0.06, n ~ 0.3 above
+
+
+class Problems:
+    """What could not be made; the script goes on and exits 2 at the end if there is any."""
+
+    def __init__(self):
+        self.items = []
+
+    def add(self, what):
+        self.items.append(what)
+        print(f"paper_figures: {what}", file=sys.stderr)
+
+
+# ---------------------------------------------------------------------------------------------
+# Reading the sweep
+
+def scene_value(scene, path, default=None):
+    node = scene
+    for key in path.split("."):
+        if not isinstance(node, dict) or key not in node:
+            return default
+        node = node[key]
+    return node
+
+
+def summary_figure(summary, path):
+    """(mean, stderr) of a summary figure such as 'rheology.eta_s'; (nan, nan) when absent."""
+    node = scene_value(summary, path)
+    if isinstance(node, dict) and "mean" in node:
+        return float(node["mean"]), float(node.get("stderr", math.nan))
+    return math.nan, math.nan
+
+
+def read_point(folder, entry):
+    """One complete point: what it is (from its resolved scene) and what it measured."""
+    with open(os.path.join(folder, entry["summary"])) as f:
+        summary = yaml.safe_load(f)
+    with h5py.File(os.path.join(folder, entry["output"]), "r") as f:
+        scene = yaml.safe_load(f["scene"].asstr()[()])
+        point = {
+            "name": entry["name"],
+            "mu": float(scene_value(scene, "forces.contact.friction", 0.0)),
+            "phi": float(scene_value(scene, "volume_fraction", math.nan)),
+            "critical_load": float(scene_value(scene, "forces.contact.critical_load", 0.0) or 0.0),
+            "shear_rate": float(scene_value(scene, "flow.shear_rate", 1.0)),
+            "eta_f": float(scene_value(scene, "fluid.viscosity", 1.0)),
+            "d": float(min(scene_value(scene, "particles.diameters", [1.0]))),
+            "particles": int(summary["run"]["particles"]),
+        }
+        fd = f["observers/force_distribution"] if "observers/force_distribution" in f else None
+        if fd is not None and "pdf" in fd:
+            edges = fd["bin_edges"][()]
+            pdfs = fd["pdf"][()]
+            point["theta"] = 0.5 * (edges[1:] + edges[:-1])
+            point["pdf"] = pdfs.mean(axis=0)
+            point["pdf_std"] = pdfs.std(axis=0, ddof=1) if len(pdfs) > 1 else np.zeros(len(edges) - 1)
+            point["snapshots"] = len(pdfs)
+    for name, path in [("eta_s", "rheology.eta_s"), ("sigma", "rheology.shear_stress"),
+                       ("Z", "coordination.Z"), ("f", "mobilization.frictional_fraction"),
+                       ("max_overlap", "rheology.max_overlap")]:
+        point[name], point[name + "_err"] = summary_figure(summary, path)
+    return point
+
+
+def read_sweeps(indexes, problems):
+    points = []
+    for index in indexes:
+        try:
+            with open(index) as f:
+                listing = yaml.safe_load(f)
+        except (OSError, yaml.YAMLError) as error:
+            raise SystemExit(f"paper_figures: {index}: not a readable sweep index ({error})")
+        if not isinstance(listing, dict) or not isinstance(listing.get("points"), list):
+            raise SystemExit(f"paper_figures: {index}: not a sweep index (no list of points)")
+        folder = os.path.dirname(os.path.abspath(index))
+        for entry in listing["points"]:
+            if entry.get("status") != "complete":
+                problems.add(f"{index}: {entry.get('name')} is {entry.get('status')!r}; left out")
+                continue
+            points.append(read_point(folder, entry))
+    if not points:
+        raise SystemExit("paper_figures: no complete point in " + ", ".join(indexes))
+    return points
+
+
+# ---------------------------------------------------------------------------------------------
+# Fits, by `thicket fit`
+
+class Fitter:
+    def __init__(self, thicket, folder, problems):
+        self.thicket = thicket
+        self.folder = folder
+        self.problems = problems
+        os.makedirs(folder, exist_ok=True)
+
+    def __call__(self, kind, name, header, rows, *options):
+        """Writes the rows to FOLDER/fits/NAME.csv and fits them; the parsed YAML, or None."""
+        path = os.path.join(self.folder, name + ".csv")
+        with open(path, "w") as f:
+            f.write(",".join(header) + "\n")
+            for row in rows:
+                f.write(",".join(repr(float(v)) for v in row) + "\n")
+        command = [self.thicket, "fit", kind, path, *[str(o) for o in options]]
+        result = subprocess.run(command, capture_output=True, text=True)
+        if result.returncode != 0:
+            self.problems.add(f"fit {name} ({kind}) failed: {result.stderr.strip()}")
+            return None
+        return yaml.safe_load(result.stdout)
+
+
+def value(fit, name):
+    """(value, stderr) of a fitted parameter; (nan, nan) for a failed fit."""
+    if not fit or name not in fit:
+        return math.nan, math.nan
+    entry = fit[name]
+    return float(entry["value"]), float(entry.get("stderr", 0.0) if not entry.get("fixed") else 0.0)
+
+
+def eq1(phi, phi_J, alpha, p=-2.0):
+    return alpha * (phi_J - phi) ** p
+
+
+def eq3(theta, a, b, c, beta):
+    return a * (1.0 - b * np.exp(-c * theta**2)) * np.exp(-beta * theta)
+
+
+def eq4(ratio, alpha, b, c, beta):
+    """f(sigma) of Eq. 4 for P of Eq. 3, theta_CLM = alpha sigma*/sigma (numerically here, as an
+    independent check of the closed form `thicket fit` uses)."""
+    theta = np.linspace(0.0, 60.0, 60001)
+    p = eq3(theta, 1.0, b, c if c == c else 0.0, beta)
+    cumulative = np.concatenate([[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(theta))])
+    total = cumulative[-1]
+    return 1.0 - np.interp(alpha / np.asarray(ratio), theta, cumulative) / total
+
+
+def pdf_rows(point):
+    """(theta, pdf, stderr) rows of a point's mean P(theta); empty bins and bins without scatter
+    carry no information on the error and are left out of the fit."""
+    err = point["pdf_std"] / math.sqrt(max(point["snapshots"], 1))
+    keep = (point["pdf"] > 0) & (err > 0)
+    return [(t, p, e) for t, p, e, k in zip(point["theta"], point["pdf"], err, keep) if k]
+
+
+# ---------------------------------------------------------------------------------------------
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("indexes", nargs="+", metavar="SWEEP_INDEX")
+    parser.add_argument("-o", "--output", help="folder of the figures and tables (default: figures/ beside the index)")
+    parser.add_argument("--thicket", help="the thicket binary (default: on PATH, else build/release/bin/thicket)")
+    args = parser.parse_args()
+
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    thicket = args.thicket or shutil.which("thicket") or os.path.join(root, "build/release/bin/thicket")
+    if not os.access(thicket, os.X_OK):
+        raise SystemExit(f"paper_figures: no thicket binary at {thicket} (build it, or pass --thicket)")
+    for index in args.indexes:
+        if not os.path.isfile(index):
+            raise SystemExit(f"paper_figures: {index}: no such sweep index")
+    out = args.output or os.path.join(os.path.dirname(os.path.abspath(args.indexes[0])), "figures")
+    os.makedirs(out, exist_ok=True)
+    problems = Problems()
+    fit = Fitter(thicket, os.path.join(out, "fits"), problems)
+    points = read_sweeps(args.indexes, problems)
+    series = {}
+    for p in points:
+        if p["critical_load"] == 0.0:
+            series.setdefault(p["mu"], []).append(p)
+    for mu in series:
+        series[mu].sort(key=lambda p: p["phi"])
+    clm = [p for p in points if p["critical_load"] > 0.0]
+    mus = sorted(series)
+    colours = {mu: plt.cm.viridis(k / max(len(mus) - 1, 1)) for k, mu in enumerate(mus)}
+    results = {"points": len(points), "particles": sorted({p["particles"] for p in points}), "mu": {}}
+
+    # Fig. 1a: Eq. 1 per mu.
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for mu in mus:
+        s = series[mu]
+        phi = np.array([p["phi"] for p in s])
+        eta = np.array([p["eta_s"] for p in s])
+        err = np.array([p["eta_s_err"] for p in s])
+        ax.errorbar(phi, eta, yerr=err, fmt="o", color=colours[mu], ms=4, label=f"mu = {mu:g}")
+        entry = results["mu"].setdefault(f"{mu:g}", {"mu": mu, "points": len(s)})
+        result = fit("viscosity", f"viscosity_mu{mu:g}", ["phi", "eta_s", "err"], zip(phi, eta, err))
+        entry["phi_J"], entry["phi_J_err"] = value(result, "phi_J")
+        entry["alpha"], entry["alpha_err"] = value(result, "alpha")
+        entry["viscosity_chi2_dof"] = result["chi2"] / max(result["dof"], 1) if result else math.nan
+        free = fit("viscosity", f"viscosity_free_mu{mu:g}", ["phi", "eta_s", "err"], zip(phi, eta, err),
+                   "--exponent", "free")
+        entry["phi_J_free_p"], entry["phi_J_free_p_err"] = value(free, "phi_J")
+        entry["p_free"], entry["p_free_err"] = value(free, "p")
+        if result:
+            line = np.linspace(phi.min() - 0.01, entry["phi_J"] - 2e-3, 200)
+            ax.plot(line, eq1(line, entry["phi_J"], entry["alpha"]), "-.", color=colours[mu], lw=1)
+    ax.set(xlabel="phi", ylabel="eta_s", yscale="log", title="Fig. 1a: relative viscosity, Eq. 1 fits")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig1a.png"), dpi=150)
+    plt.close(fig)
+
+    # Fig. 1b: Z(phi) and Z_J by linear extrapolation over phi_J - phi <= 0.011 (mu <= 0.75).
+    fig, ax = plt.subplots(figsize=(5, 4))
+    for mu in mus:
+        s, entry = series[mu], results["mu"][f"{mu:g}"]
+        phi = np.array([p["phi"] for p in s])
+        Z = np.array([p["Z"] for p in s])
+        Z_err = np.array([p["Z_err"] for p in s])
+        ax.errorbar(phi, Z, yerr=Z_err, fmt="o", color=colours[mu], ms=4, label=f"mu = {mu:g}")
+        entry["Z_J"] = entry["Z_J_err"] = math.nan
+        entry["Z_J_source"] = "none"
+        if mu > Z_J_MAX_MU or not entry["phi_J"] == entry["phi_J"]:
+            continue
+        near = entry["phi_J"] - phi <= Z_J_WINDOW
+        window = Z_J_WINDOW
+        if near.sum() < 3:
+            # Too few points in the paper's window (e.g. the packer's phi limit): the nearest
+            # three, said so in the tables.
+            window = float(np.sort(entry["phi_J"] - phi)[min(2, len(phi) - 1)]) + 1e-9
+        result = fit("jamming-contacts", f"jamming_contacts_mu{mu:g}", ["phi", "Z", "err"], zip(phi, Z, Z_err),
+                     "--phi-j", entry["phi_J"], "--phi-j-stderr", entry["phi_J_err"], "--window", window)
+        entry["Z_J"], entry["Z_J_err"] = value(result, "Z_J")
+        entry["Z_J_window"] = window
+        if result:
+            entry["Z_J_source"] = "extrapolated" if window == Z_J_WINDOW else f"extrapolated over {window:.3f}"
+            slope = value(result, "slope")[0]
+            line = np.linspace(entry["phi_J"] - window, entry["phi_J"], 20)
+            ax.plot(line, entry["Z_J"] + slope * (line - entry["phi_J"]), "--", color=colours[mu], lw=1)
+    ax.set(xlabel="phi", ylabel="Z", title="Fig. 1b: contact number; lines: Z_J extrapolation")
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig1b.png"), dpi=150)
+    plt.close(fig)
+
+    # Eq. 2 on the extrapolated (phi_J, Z_J); then Z_J = 2 q phi_J / (1 - phi_J) where Z_J
+    # could not be extrapolated (mu > 0.75), as the paper does.
+    known = [results["mu"][f"{mu:g}"] for mu in mus if results["mu"][f"{mu:g}"]["Z_J_source"] != "none"]
+    relation = fit("jamming-relation", "jamming_relation", ["phi_J", "Z_J", "err"],
+                   [(e["phi_J"], e["Z_J"], e["phi_J_err"]) for e in known if e["phi_J_err"] > 0]) \
+        if len(known) >= 2 else None
+    if len(known) < 2:
+        problems.add("Eq. 2 needs Z_J at two friction coefficients at least")
+    results["q"], results["q_err"] = value(relation, "q")
+    for mu in mus:
+        entry = results["mu"][f"{mu:g}"]
+        if entry["Z_J_source"] == "none" and results["q"] == results["q"] and entry["phi_J"] == entry["phi_J"]:
+            entry["Z_J"] = 2.0 * results["q"] * entry["phi_J"] / (1.0 - entry["phi_J"])
+            entry["Z_J_err"] = 2.0 * results["q"] * entry["phi_J_err"] / (1.0 - entry["phi_J"]) ** 2
+            entry["Z_J_source"] = "Eq. 2"
+
+    # Fig. 2: phi_J(mu), Z_J(mu), inset Z_J(phi_J) with Eq. 2.
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(5, 6.5), sharex=True)
+    for mu in mus:
+        e = results["mu"][f"{mu:g}"]
+        if e["phi_J"] != e["phi_J"]:
+            continue
+        a1.errorbar(mu, e["phi_J"], yerr=e["phi_J_err"], fmt="o", color=colours[mu])
+        if e["Z_J"] != e["Z_J"]:
+            continue
+        a2.errorbar(mu, e["Z_J"], yerr=e["Z_J_err"], fmt="o" if e["Z_J_source"] != "Eq. 2" else "s",
+                    mfc="none" if e["Z_J_source"] == "Eq. 2" else colours[mu], color=colours[mu])
+    a1.set(xscale="log", ylabel="phi_J", title="Fig. 2: jamming point against friction")
+    a2.set(xscale="log", xlabel="mu", ylabel="Z_J (open: from Eq. 2)")
+    inset = a2.inset_axes([0.55, 0.5, 0.42, 0.45])
+    for e in known:
+        inset.errorbar(e["phi_J"], e["Z_J"], xerr=e["phi_J_err"], yerr=e["Z_J_err"], fmt="o", ms=3,
+                       color=colours[e["mu"]])
+    z = np.linspace(3.5, 7.0, 50)
+    if results["q"] == results["q"]:
+        inset.plot(z / (z + 2 * results["q"]), z, "--", color="k", lw=1, label=f"q = {results['q']:.3f}")
+    inset.plot(z / (z + 2 * PAPER["q"]), z, ":", color="grey", lw=1, label=f"paper q = {PAPER['q']}")
+    inset.set_xlabel("phi_J", fontsize=7)
+    inset.set_ylabel("Z_J", fontsize=7)
+    inset.tick_params(labelsize=6)
+    inset.legend(fontsize=5)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig2.png"), dpi=150)
+    plt.close(fig)
+
+    # Fig. 3: the contact number deficit.
+    fig, ax = plt.subplots(figsize=(5, 4))
+    deficit = {"low_mu": [], "high_mu": []}
+    for mu in mus:
+        e = results["mu"][f"{mu:g}"]
+        if e["Z_J"] != e["Z_J"]:
+            continue
+        rows = [(e["phi_J"] - p["phi"], e["Z_J"] - p["Z"], p["Z_err"]) for p in series[mu]
+                if e["phi_J"] - p["phi"] > 0 and e["Z_J"] - p["Z"] > 0]
+        if rows:
+            d = np.array(rows)
+            ax.errorbar(d[:, 0], d[:, 1], yerr=d[:, 2], fmt="o" if e["Z_J_source"] != "Eq. 2" else "s",
+                        color=colours[mu], ms=4, label=f"mu = {mu:g}")
+            deficit["low_mu" if mu <= 0.06 else "high_mu"].extend(rows)
+    results["deficit"] = {}
+    styles = {"low_mu": "-", "high_mu": "--"}
+    for group, rows in deficit.items():
+        for regime, option in [("below", "--max-delta-phi"), ("above", "--min-delta-phi")]:
+            chosen = [r for r in rows if (r[0] <= DEFICIT_CROSSOVER) == (regime == "below")]
+            key = f"{group}_{regime}_{DEFICIT_CROSSOVER:g}"
+            if len(chosen) < 3:
+                results["deficit"][key] = {"rows": len(chosen), "n": math.nan, "n_err": math.nan}
+                continue
+            result = fit("contact-deficit", f"contact_deficit_{key}", ["delta_phi", "delta_Z", "err"], chosen,
+                         option, DEFICIT_CROSSOVER)
+            n, n_err = value(result, "n")
+            results["deficit"][key] = {"rows": len(chosen), "n": n, "n_err": n_err}
+            if result:
+                pre = value(result, "prefactor")[0]
+                x = np.array(sorted(r[0] for r in chosen))
+                ax.plot(x, pre * x**n, styles[group], color="k", lw=1,
+                        label=f"{group.replace('_', ' ')}, {regime} {DEFICIT_CROSSOVER:g}: n = {n:.2f}")
+    ax.set(xscale="log", yscale="log", xlabel="phi_J - phi", ylabel="Z_J - Z",
+           title="Fig. 3: contact number deficit")
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig3.png"), dpi=150)
+    plt.close(fig)
+
+    # Fig. 4a and Table 1: P(theta) of the point nearest jamming per mu, Eq. 3.
+    fig, ax = plt.subplots(figsize=(5, 4))
+    table = {}
+    for mu in mus:
+        e = results["mu"][f"{mu:g}"]
+        nearest = [p for p in series[mu] if "pdf" in p][-1:]
+        if not nearest:
+            continue
+        p = nearest[0]
+        e["P_theta_point"] = {"phi": p["phi"], "delta_phi": e["phi_J"] - p["phi"], "snapshots": p["snapshots"]}
+        ax.errorbar(p["theta"], p["pdf"], yerr=p["pdf_std"], fmt="o", ms=2.5, color=colours[mu], elinewidth=0.5,
+                    label=f"mu = {mu:g}, phi_J - phi = {e['phi_J'] - p['phi']:.3f}")
+        rows = pdf_rows(p)
+        full = fit("force-distribution", f"force_distribution_mu{mu:g}", ["theta", "pdf", "err"], rows)
+        pure = fit("force-distribution", f"force_distribution_exp_mu{mu:g}", ["theta", "pdf", "err"], rows,
+                   "--pure-exponential")
+        table[mu] = {"full": {k: value(full, k) for k in "a b c beta".split()},
+                     "pure_exponential": {k: value(pure, k) for k in "a b beta".split()},
+                     "chi2_dof_full": full["chi2"] / max(full["dof"], 1) if full else math.nan,
+                     "chi2_dof_pure": pure["chi2"] / max(pure["dof"], 1) if pure else math.nan}
+    theta = np.linspace(0.0, 6.0, 300)
+    low, high = (mus[0], mus[-1]) if mus else (None, None)
+    low_fit = table.get(low, {}).get("full")
+    high_fit = table.get(high, {}).get("pure_exponential")
+    if low_fit and low_fit["a"][0] == low_fit["a"][0]:
+        ax.plot(theta, eq3(theta, *[low_fit[k][0] for k in "a b c beta".split()]), "-", color="k", lw=1,
+                label=f"Eq. 3, mu = {low:g} fit")
+    if high_fit and high_fit["a"][0] == high_fit["a"][0]:
+        ax.plot(theta, eq3(theta, high_fit["a"][0], 0.0, 0.0, high_fit["beta"][0]), "--", color="k", lw=1,
+                label=f"Eq. 3, mu = {high:g} fit (b = 0)")
+    ax.plot(theta, eq3(theta, 1.5, 0.59, 3.1, 1.21), "-.", color="grey", lw=1, label="Blair et al. 2001")
+    ax.set(xlabel="theta = F_n / <F_n>", ylabel="P(theta)", yscale="log", ylim=(1e-3, 2),
+           title="Fig. 4a: normal force distribution near jamming")
+    ax.legend(fontsize=6)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "fig4a.png"), dpi=150)
+    plt.close(fig)
+    results["table1"] = {f"{mu:g}": t for mu, t in table.items()}
+
+    # Figs. 4b, c: the CLM scan.
+    results["clm"] = {"points": len(clm)}
+    params = {}
+    if low_fit and low_fit["a"][0] == low_fit["a"][0]:
+        params["low"] = (low_fit["b"][0], low_fit["c"][0], low_fit["beta"][0])
+    if high_fit and high_fit["a"][0] == high_fit["a"][0]:
+        params["high"] = (0.0, math.nan, high_fit["beta"][0])
+    if clm:
+        for p in clm:
+            p["sigma_star"] = p["critical_load"] / (1.5 * math.pi * p["d"] ** 2)
+            p["ratio"] = p["sigma"] / p["sigma_star"]
+        fig, ax = plt.subplots(figsize=(5, 4))
+        scan_phi = min({p["phi"] for p in clm}, key=lambda phi: abs(phi - 0.54))
+        scan = sorted([p for p in clm if p["phi"] == scan_phi and "pdf" in p], key=lambda p: p["ratio"])
+        for k, p in enumerate(scan):
+            ax.plot(p["theta"], p["pdf"], "o-", ms=2.5, lw=0.5, color=plt.cm.plasma(k / max(len(scan) - 1, 1)),
+                    label=f"sigma/sigma* = {p['ratio']:.3g}")
+        for label, style, key in [(f"mu = {low:g} fit", "-", "low"), (f"mu = {high:g} fit", "--", "high")]:
+            if key in params:
+                b, c, beta = params[key]
+                a = 1.0 / (np.trapz(eq3(np.linspace(0, 60, 60001), 1.0, b, c if c == c else 0.0, beta),
+                                    np.linspace(0, 60, 60001)))
+                ax.plot(theta, eq3(theta, a, b, c if c == c else 0.0, beta), style, color="k", lw=1, label=label)
+        ax.set(xlabel="theta", ylabel="P(theta)", yscale="log", ylim=(1e-3, 2),
+               title=f"Fig. 4b: CLM, phi = {scan_phi:g}, mu = {scan[0]['mu']:g}" if scan else "Fig. 4b")
+        ax.legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "fig4b.png"), dpi=150)
+        plt.close(fig)
+
+        fig, ax = plt.subplots(figsize=(5, 4))
+        phis = sorted({p["phi"] for p in clm})
+        rows = [(p["ratio"], p["f"]) for p in clm if p["f"] == p["f"]]
+        for k, phi in enumerate(phis):
+            s = sorted([p for p in clm if p["phi"] == phi], key=lambda p: p["ratio"])
+            ax.errorbar([p["ratio"] for p in s], [p["f"] for p in s], yerr=[p["f_err"] for p in s], fmt="o",
+                        color=plt.cm.cividis(k / max(len(phis) - 1, 1)), label=f"phi = {phi:g}")
+        ratio = np.logspace(math.log10(min(r for r, _ in rows)) - 0.3, math.log10(max(r for r, _ in rows)) + 0.3, 200)
+        for key, style in [("low", "-"), ("high", "--")]:
+            if key not in params:
+                continue
+            b, c, beta = params[key]
+            options = ["--b", b, "--beta", beta, "--sigma-star", 1.0]
+            if b != 0.0:
+                options += ["--c", c]
+            result = fit("frictional-fraction", f"frictional_fraction_{key}_mu", ["sigma", "f"], rows, *options)
+            alpha, alpha_err = value(result, "alpha")
+            results["clm"][f"alpha_{key}_mu_fit"] = (alpha, alpha_err)
+            if result:
+                ax.plot(ratio, eq4(ratio, alpha, b, c, beta), style, color="k", lw=1,
+                        label=f"Eq. 4, {key}-mu P(theta): alpha = {alpha:.2f}")
+        ax.set(xscale="log", xlabel="sigma / sigma*", ylabel="f (frictional contacts)", ylim=(-0.02, 1.02),
+               title="Fig. 4c: frictional fraction in the CLM")
+        ax.legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "fig4c.png"), dpi=150)
+        plt.close(fig)
+        results["clm"]["rows"] = [{"phi": p["phi"], "critical_load": p["critical_load"], "sigma": p["sigma"],
+                                   "sigma_over_sigma_star": p["ratio"], "f": p["f"], "f_err": p["f_err"]}
+                                  for p in sorted(clm, key=lambda p: (p["phi"], p["ratio"]))]
+    else:
+        problems.add("no point with a critical load: Figs. 4b and 4c not drawn")
+
+    write_tables(out, results)
+    print("\n".join(os.path.join(out, n) for n in sorted(os.listdir(out)) if n.endswith((".png", ".md", ".json"))))
+    return 2 if problems.items else 0
+
+
+def fmt(pair, digits=3):
+    v, e = pair
+    if v != v:
+        return "-"
+    if e != e or e == 0.0:
+        return f"{v:.{digits}g}"
+    return f"{v:.{digits}g} ± {e:.2g}"
+
+
+def write_tables(out, results):
+    t1 = ["| | a | b | c | beta | chi2/dof |", "|---|---|---|---|---|---|"]
+    for mu, t in results["table1"].items():
+        f = t["full"]
+        t1.append(f"| thicket, mu = {mu} | {fmt(f['a'])} | {fmt(f['b'])} | {fmt(f['c'])} | {fmt(f['beta'])} | "
+                  f"{t['chi2_dof_full']:.2f} |")
+    for mu, t in results["table1"].items():
+        f = t["pure_exponential"]
+        t1.append(f"| thicket, mu = {mu}, b = 0 | {fmt(f['a'])} | 0 | - | {fmt(f['beta'])} | {t['chi2_dof_pure']:.2f} |")
+    for name, (a, b, c, beta) in PAPER["table1"].items():
+        t1.append(f"| paper, {name} | {a} | {b} | {c if c is not None else '-'} | {beta} | |")
+    with open(os.path.join(out, "table1.md"), "w") as f:
+        f.write("Table 1: fit parameters of Eq. 3 for P(theta) near jamming (the point nearest phi_J of "
+                "each friction coefficient; errors: one standard error).\n\n" + "\n".join(t1) + "\n")
+
+    lines = [f"Measurements from {results['points']} points of {results['particles']} spheres.", "",
+             "| mu | points | phi_J (Eq. 1, p = -2) | phi_J (p free) | p | alpha | Z_J | Z_J from |",
+             "|---|---|---|---|---|---|---|---|"]
+    for mu, e in results["mu"].items():
+        lines.append(f"| {mu} | {e['points']} | {fmt((e['phi_J'], e['phi_J_err']), 4)} | "
+                     f"{fmt((e['phi_J_free_p'], e['phi_J_free_p_err']), 4)} | {fmt((e['p_free'], e['p_free_err']))} | "
+                     f"{fmt((e['alpha'], e['alpha_err']))} | {fmt((e['Z_J'], e['Z_J_err']))} | {e['Z_J_source']} |")
+    lines += ["", "| quantity | thicket | paper |", "|---|---|---|"]
+    mus = list(results["mu"].values())
+    if mus:
+        lines.append(f"| phi_J, lowest mu ({mus[0]['mu']:g}) | {fmt((mus[0]['phi_J'], mus[0]['phi_J_err']), 4)} | "
+                     f"{PAPER['phi_J_low_mu']} |")
+        lines.append(f"| phi_J, highest mu ({mus[-1]['mu']:g}) | {fmt((mus[-1]['phi_J'], mus[-1]['phi_J_err']), 4)} | "
+                     f"{PAPER['phi_J_high_mu']} |")
+    lines.append(f"| q (Eq. 2) | {fmt((results['q'], results['q_err']), 4)} | {PAPER['q']} |")
+    for key, d in results["deficit"].items():
+        paper = PAPER["n_low"] if "below" in key else PAPER["n_high"]
+        lines.append(f"| n, {key.replace('_', ' ')} ({d['rows']} rows) | {fmt((d['n'], d['n_err']))} | ~{paper} |")
+    for key in ("alpha_low_mu_fit", "alpha_high_mu_fit"):
+        if key in results["clm"]:
+            lines.append(f"| alpha (Eq. 4, {key.split('_')[1]}-mu P(theta)) | {fmt(tuple(results['clm'][key]))} | "
+                         f"{PAPER['alpha_clm']} |")
+    with open(os.path.join(out, "measurements.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    with open(os.path.join(out, "measurements.json"), "w") as f:
+        json.dump(results, f, indent=1, default=float)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
