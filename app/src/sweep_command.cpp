@@ -127,7 +127,7 @@ void validate_points(const SweepPlan& plan) {
     } catch (const ConfigError& error) {
       // Name the point and, when the grid wrote the faulty key, where the sweep file says so.
       for (std::size_t k = 0; k < point.where.size(); ++k) {
-        const std::string& key = plan.keys[k];
+        const std::string& key = point.grid_keys[k];
         if (error.key_path() == key || error.key_path().rfind(key + ".", 0) == 0 ||
             key.rfind(error.key_path() + ".", 0) == 0) {
           throw ConfigError(point.where[k], "grid." + key, error.expected(),
@@ -168,7 +168,8 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
   po::options_description options("thicket sweep options");
   int jobs = 1;
   options.add_options()("help,h", "show this help")(
-      "jobs,j", po::value(&jobs)->default_value(1), "points run at once by this process (each one thread)");
+      "jobs,j", po::value(&jobs)->default_value(1), "points run at once by this process (each one thread)")(
+      "check", "check every point's scene, print the number of points and stop: nothing is run or written");
   std::string sweep_file;
   const po::variables_map vm = parse_with_positional(arguments, options, sweep_file);
   if (vm.count("help") != 0u) {
@@ -187,6 +188,11 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
   // Every point is checked before any runs: a mistake anywhere in the grid stops the sweep here.
   const SweepPlan plan = read_sweep_plan(sweep_file);
   validate_points(plan);
+  if (vm.count("check") != 0u) {
+    out << "thicket sweep: " << plan.points.size() << " points, every scene valid; output would go to "
+        << plan.output_dir << "\n";
+    return exit_ok;
+  }
   fs::create_directories(plan.output_dir);
   const LaunchShare share = launch_share();
   const std::string self = fs::read_symlink("/proc/self/exe").string();

@@ -71,6 +71,7 @@ void add_block(SweepPlan& plan, const std::string& file, const YAML::Node& block
     }
     for (std::size_t k = 0; k < values.size(); ++k) {
       point.overrides.push_back({keys[k], as_text(values[k][digits[k]])});
+      point.grid_keys.push_back(keys[k]);
       point.where.push_back(places[k][digits[k]]);
     }
     plan.points.push_back(std::move(point));

@@ -87,6 +87,9 @@ TEST_F(SweepPlanTest, AListOfGridsIsTheUnionOfTheirProductsInOrder) {
   EXPECT_EQ(values(6), "clm=20 ");
   EXPECT_EQ(plan.points[6].name, "point-0006");
   EXPECT_EQ(plan.points[4].where[1].line, 4);  // phi 0.57 is written on line 4
+  // Each point knows the keys of its own block (a block may set fewer than the union).
+  EXPECT_EQ(plan.points[6].grid_keys, (std::vector<std::string>{"clm"}));
+  EXPECT_EQ(plan.points[6].where[0].line, 5);
 
   ConfigError error = error_of("base: base.yaml\ngrid:\n  - {a: [1]}\n  - {b: 2}\n");
   EXPECT_EQ(error.key_path(), "grid[1].b");

@@ -12,7 +12,8 @@ namespace thicket {
 struct SweepPoint {
   std::string name;                     // point-0000, point-0001, ... in grid order
   std::vector<SceneOverride> overrides;
-  std::vector<SourceLocation> where;    // for each grid override, where its value is written
+  std::vector<std::string> grid_keys;   // the keys the grid sets at this point (its block's)
+  std::vector<SourceLocation> where;    // for each of them, where the sweep file writes its value
 };
 
 // A sweep file (docs/sweeps.md):
