@@ -169,6 +169,25 @@ def sweep_with_a_bad_point_runs_nothing(ctx):
     check(not os.path.exists(ctx.path("points")), "points were written before the mistake was reported")
 
 
+def sweep_check_validates_without_running(ctx):
+    """`--check` loads every point's scene and stops: nothing is run or written. A mistake in the
+    second block of a list of grids (keys other than the first block's) is reported at its value.
+    The sweeps the project ships (configs/paper-small, configs/paper) pass the check."""
+    ctx.write("base.yaml", BASE)
+    sweep = ctx.write("sweep.yaml", SWEEP)
+    result = ctx.run("sweep", sweep, "--check")
+    check("4 points, every scene valid" in result.stdout, result.stdout)
+    check(not os.path.exists(ctx.path("points")), "--check wrote the output folder")
+    listed = ctx.write("listed.yaml", "base: base.yaml\noutput: listed\ngrid:\n"
+                       "  - {forces.contact.friction: [0.5], volume_fraction: [0.2]}\n"
+                       "  - {volume_fraction: [0.25, 0.9]}\n")
+    result = ctx.run("sweep", listed, "--check", expect=1)
+    line = result.stderr.strip().splitlines()[-1]
+    check(line.startswith(listed + ":5:30: grid.volume_fraction: expected") and "point-0002" in line, line)
+    for shipped in ["configs/paper-small/sweep.yaml", "configs/paper/sweep.yaml"]:
+        result = ctx.run("sweep", os.path.join(ctx.source, shipped), "--check")
+        check("every scene valid" in result.stdout, shipped + ": " + result.stdout)
+
 def sweep_under_mpirun_splits_the_points(ctx):
     """`mpirun -np 2 thicket sweep` with no other change: each rank runs the points of its parity."""
     mpirun = shutil.which("mpirun")
