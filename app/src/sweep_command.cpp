@@ -63,13 +63,19 @@ PointFiles files_of(const SweepPlan& plan, const SweepPoint& point) {
 }
 
 // How a point stands, from its own files: only a file whose status says complete, with its
-// summary beside it, counts as done; anything else (absent, killed mid-run, unreadable) is redone.
-std::string point_status(const PointFiles& files) {
+// summary beside it and the point's resolved scene as its /scene, counts as done; anything else
+// (absent, killed mid-run, unreadable, run with another scene) is redone.
+std::string point_status(const PointFiles& files, const std::string& scene) {
   if (!fs::exists(files.output)) return "pending";
   try {
     const Hdf5Input input(files.output);
     std::string status = input.attribute_text("/", "status");
-    if (status == "complete") return fs::exists(files.summary) ? "complete" : "incomplete (no summary)";
+    if (status == "complete") {
+      if (!fs::exists(files.summary)) return "incomplete (no summary)";
+      // A file from before the sweep file or the base scene was edited is not this point.
+      if (input.read_text("scene") != scene) return "stale (it ran another scene than this point's)";
+      return "complete";
+    }
     if (status.rfind("failed", 0) == 0) return status;
     return "incomplete (" + status + ")";
   } catch (const std::exception&) {
@@ -79,7 +85,7 @@ std::string point_status(const PointFiles& files) {
 
 // index.yaml, rewritten whole under a lock by whoever finishes a point: each writer reads every
 // point's status from its files inside the lock, so the last writer's view is complete.
-void write_index(const SweepPlan& plan) {
+void write_index(const SweepPlan& plan, const std::vector<std::string>& scenes) {
   const fs::path folder(plan.output_dir);
   const std::string lock_path = (folder / "index.lock").string();
   const int lock = ::open(lock_path.c_str(), O_CREAT | O_RDWR, 0644);
@@ -91,13 +97,14 @@ void write_index(const SweepPlan& plan) {
   index << YAML::Key << "base" << YAML::Value << fs::absolute(plan.base_scene).string();
   index << YAML::Key << "keys" << YAML::Value << YAML::Flow << plan.keys;
   index << YAML::Key << "points" << YAML::Value << YAML::BeginSeq;
-  for (const SweepPoint& point : plan.points) {
+  for (std::size_t k = 0; k < plan.points.size(); ++k) {
+    const SweepPoint& point = plan.points[k];
     const PointFiles files = files_of(plan, point);
     index << YAML::BeginMap;
     index << YAML::Key << "name" << YAML::Value << point.name;
     index << YAML::Key << "output" << YAML::Value << fs::path(files.output).filename().string();
     index << YAML::Key << "summary" << YAML::Value << fs::path(files.summary).filename().string();
-    index << YAML::Key << "status" << YAML::Value << point_status(files);
+    index << YAML::Key << "status" << YAML::Value << point_status(files, scenes[k]);
     index << YAML::Key << "set" << YAML::Value << YAML::Flow << YAML::BeginMap;
     for (const SceneOverride& override_ : point.overrides) {
       index << YAML::Key << override_.key_path << YAML::Value << YAML::Load(override_.value);
@@ -115,15 +122,17 @@ void write_index(const SweepPlan& plan) {
   ::close(lock);
 }
 
-// Every point's scene, loaded as `thicket run` would load it, before anything runs.
-void validate_points(const SweepPlan& plan) {
+// Every point's scene, loaded as `thicket run` would load it, before anything runs; the
+// resolved scenes, in point order (what each point's output must hold as /scene).
+std::vector<std::string> resolved_scenes(const SweepPlan& plan) {
+  std::vector<std::string> scenes;
   for (const SweepPoint& point : plan.points) {
     PluginLibraries plugins;
     Registry registry;
     register_builtins(registry);
     try {
       load_plugins(plan.base_scene, point.overrides, plugins, registry);
-      (void)load_scene(plan.base_scene, point.overrides, registry);
+      scenes.push_back(load_scene(plan.base_scene, point.overrides, registry).resolved_yaml);
     } catch (const ConfigError& error) {
       // Name the point and, when the grid wrote the faulty key, where the sweep file says so.
       for (std::size_t k = 0; k < point.where.size(); ++k) {
@@ -137,6 +146,7 @@ void validate_points(const SweepPlan& plan) {
       throw ConfigError(error.where(), error.key_path(), error.expected(), error.got() + " (" + point.name + ")");
     }
   }
+  return scenes;
 }
 
 // `thicket run` of one point in a child process, its output going to the point's log.
@@ -187,7 +197,7 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
 
   // Every point is checked before any runs: a mistake anywhere in the grid stops the sweep here.
   const SweepPlan plan = read_sweep_plan(sweep_file);
-  validate_points(plan);
+  const std::vector<std::string> scenes = resolved_scenes(plan);
   if (vm.count("check") != 0u) {
     out << "thicket sweep: " << plan.points.size() << " points, every scene valid; output would go to "
         << plan.output_dir << "\n";
@@ -197,43 +207,44 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
   const LaunchShare share = launch_share();
   const std::string self = fs::read_symlink("/proc/self/exe").string();
 
-  std::vector<const SweepPoint*> to_run;
+  std::vector<std::size_t> to_run;  // indices into plan.points
   std::size_t already = 0;
   for (std::size_t k = 0; k < plan.points.size(); ++k) {
     if (static_cast<int>(k % static_cast<std::size_t>(share.size)) != share.rank) continue;
-    if (point_status(files_of(plan, plan.points[k])) == "complete") {
+    if (point_status(files_of(plan, plan.points[k]), scenes[k]) == "complete") {
       ++already;
     } else {
-      to_run.push_back(&plan.points[k]);
+      to_run.push_back(k);
     }
   }
-  write_index(plan);
+  write_index(plan, scenes);
   out << "thicket sweep: " << plan.points.size() << " points in " << plan.output_dir;
   if (share.size > 1) out << "; rank " << share.rank << " of " << share.size;
   out << ": " << already << " already complete, " << to_run.size() << " to run, " << jobs << " at a time\n";
   out.flush();
 
-  std::map<pid_t, const SweepPoint*> running;
+  std::map<pid_t, std::size_t> running;
   std::size_t next = 0, failures = 0;
   while (next < to_run.size() || !running.empty()) {
     while (next < to_run.size() && running.size() < static_cast<std::size_t>(jobs)) {
-      const SweepPoint* point = to_run[next++];
-      running.emplace(start_point(plan, *point, self), point);
+      const std::size_t k = to_run[next++];
+      running.emplace(start_point(plan, plan.points[k], self), k);
     }
     int status = 0;
     const pid_t done = ::waitpid(-1, &status, 0);
     if (done < 0) break;
     const auto found = running.find(done);
     if (found == running.end()) continue;
-    const SweepPoint& point = *found->second;
+    const std::size_t k = found->second;
+    const SweepPoint& point = plan.points[k];
     running.erase(found);
-    const std::string outcome = point_status(files_of(plan, point));
+    const std::string outcome = point_status(files_of(plan, point), scenes[k]);
     if (outcome != "complete") ++failures;
     out << "thicket sweep: " << point.name << ": " << outcome << "\n";
     out.flush();
-    write_index(plan);
+    write_index(plan, scenes);
   }
-  write_index(plan);
+  write_index(plan, scenes);
   out << "thicket sweep: done here; " << failures << " of " << to_run.size() << " run by this process did not complete"
       << " (index: " << (fs::path(plan.output_dir) / "index.yaml").string() << ")\n";
   return failures == 0 ? exit_ok : exit_run_failed;

@@ -76,7 +76,8 @@ def statuses(ctx):
 
 def sweep_runs_resumes_and_redoes_half_written(ctx):
     """Four points, two at a time; each is exactly `thicket run base --set ...`; a second call runs
-    nothing; a point whose file says it is not complete, or is missing, is run again."""
+    nothing; a point whose file says it is not complete, is missing, or ran another scene (the
+    sweep file was edited) is run again."""
     ctx.write("base.yaml", BASE)
     sweep = ctx.write("sweep.yaml", SWEEP)
     first = ctx.run("sweep", sweep, "--jobs", "2")
@@ -117,6 +118,16 @@ def sweep_runs_resumes_and_redoes_half_written(ctx):
     check("2 already complete, 2 to run" in third.stdout, third.stdout)
     check(all(s == "complete" for s in statuses(ctx).values()), statuses(ctx))
     check(os.path.getmtime(ctx.path("points", "point-0000.h5")) == stamps["point-0000"], "a complete point was redone")
+
+    # An edited sweep file: the point whose scene changed is stale and redone, the rest kept.
+    edited = ctx.write("sweep.yaml", SWEEP.replace("volume_fraction: [0.2, 0.3]", "volume_fraction: [0.2, 0.25]"))
+    listing = ctx.run("sweep", edited, "--check")
+    fourth = ctx.run("sweep", edited)
+    check("2 already complete, 2 to run" in fourth.stdout, fourth.stdout)
+    with h5py.File(ctx.path("points", "point-0003.h5"), "r") as f:
+        check(yaml.safe_load(f["scene"][()].decode())["volume_fraction"] == 0.25, "point-0003 was not rerun")
+    check(os.path.getmtime(ctx.path("points", "point-0000.h5")) == stamps["point-0000"], "an unchanged point was redone")
+    check("4 points" in listing.stdout, listing.stdout)
 
 
 def sweep_killed_mid_point_is_resumed(ctx):

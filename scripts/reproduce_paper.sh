@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian 12 machine to the seed paper's figures and tables
+# (docs/reproduction.md): installs what is missing, builds the release preset, runs the sweep
+# (resumable: run the same command again after a crash or a kill) and draws the figures.
+#   scripts/reproduce_paper.sh [small|full]    (JOBS=N runs N points at once; default: the cores)
+# small: configs/paper-small (500 spheres, 53 points, ~40 min on 2 cores);
+# full:  configs/paper (1872 spheres, 128 points; hours: see docs/reproduction.md).
+# The figures go to configs/paper[-small]/results/figures/.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$root"
+set_name=${1:-small}
+case "$set_name" in
+  small) folder=configs/paper-small ;;
+  full) folder=configs/paper ;;
+  *) echo "usage: [JOBS=N] scripts/reproduce_paper.sh [small|full]" >&2; exit 1 ;;
+esac
+
+"$root/scripts/ensure_dependencies.sh"
+cmake --preset release >/dev/null
+cmake --build --preset release --target thicket -j "$(nproc)"
+
+status=0
+"$root/build/release/bin/thicket" sweep "$folder/sweep.yaml" --jobs "${JOBS:-$(nproc)}" || status=$?
+if ((status == 1)); then exit 1; fi  # a mistake found before anything ran
+# Points that failed (exit 2) are listed in the index; the figures use the complete ones.
+/usr/bin/python3 "$root/scripts/paper_figures.py" "$folder/results/index.yaml" \
+  --thicket "$root/build/release/bin/thicket" || status=$?
+exit "$status"
