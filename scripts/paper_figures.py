@@ -19,7 +19,9 @@ script writes into FOLDER/fits/; a fit that fails is reported in the tables, not
   Fig. 4a  P(theta) of the point nearest jamming per mu, Eq. 3 fits -> Table 1
   Fig. 4b  P(theta) in the CLM scan at phi = 0.54 at each stress, with the low- and high-mu fits
   Fig. 4c  frictional fraction f(sigma/sigma*) per phi, with Eq. 4 from both fits -> alpha
-Writes FOLDER/fig1a.png ... fig4c.png, FOLDER/table1.md (Table 1), FOLDER/measurements.md (our
+  Fig. S6  P(theta) of the total normal force and of the contact force alone, when the scene has
+           a second force_distribution observer with normal_force: contact (configs/paper*)
+Writes FOLDER/fig1a.png ... fig4c.png (and figS6.png), FOLDER/table1.md (Table 1), FOLDER/measurements.md (our
 phi_J, Z_J, q, n, Table 1 and alpha beside the paper's) and FOLDER/measurements.json.
 FOLDER defaults to figures/ beside the (first) index. Exit 0 when everything was drawn, 1 for
 bad input (no index, no complete point), 2 when some figure or fit could not be made (the
@@ -100,14 +102,23 @@ def read_point(folder, entry):
             "d": float(min(scene_value(scene, "particles.diameters", [1.0]))),
             "particles": int(summary["run"]["particles"]),
         }
-        fd = f["observers/force_distribution"] if "observers/force_distribution" in f else None
-        if fd is not None and "pdf" in fd:
-            edges = fd["bin_edges"][()]
-            pdfs = fd["pdf"][()]
-            point["theta"] = 0.5 * (edges[1:] + edges[:-1])
-            point["pdf"] = pdfs.mean(axis=0)
-            point["pdf_std"] = pdfs.std(axis=0, ddof=1) if len(pdfs) > 1 else np.zeros(len(edges) - 1)
-            point["snapshots"] = len(pdfs)
+        # Each force_distribution observer, by the normal force it histograms (total: the
+        # paper's P(theta); contact: the contact force alone, the paper's Fig. S6 check).
+        for observer in scene.get("observers") or []:
+            if observer.get("type") != "force_distribution":
+                continue
+            group = f"observers/{observer.get('name') or observer['type']}"
+            which = observer.get("normal_force", "total")
+            if group not in f or "pdf" not in f[group] or which in point.get("distributions", {}):
+                continue
+            edges = f[group]["bin_edges"][()]
+            pdfs = f[group]["pdf"][()]
+            point.setdefault("distributions", {})[which] = {
+                "theta": 0.5 * (edges[1:] + edges[:-1]), "pdf": pdfs.mean(axis=0),
+                "pdf_std": pdfs.std(axis=0, ddof=1) if len(pdfs) > 1 else np.zeros(len(edges) - 1),
+                "snapshots": len(pdfs)}
+        if "total" in point.get("distributions", {}):
+            point.update(point["distributions"]["total"])
     for name, path in [("eta_s", "rheology.eta_s"), ("sigma", "rheology.shear_stress"),
                        ("Z", "coordination.Z"), ("f", "mobilization.frictional_fraction"),
                        ("max_overlap", "rheology.max_overlap")]:
@@ -386,7 +397,12 @@ def main():
         full = fit("force-distribution", f"force_distribution_mu{mu:g}", ["theta", "pdf", "err"], rows)
         pure = fit("force-distribution", f"force_distribution_exp_mu{mu:g}", ["theta", "pdf", "err"], rows,
                    "--pure-exponential")
+        contact = p.get("distributions", {}).get("contact")
+        contact_fit = fit("force-distribution", f"force_distribution_contact_mu{mu:g}", ["theta", "pdf", "err"],
+                          pdf_rows(contact)) if contact else None
         table[mu] = {"full": {k: value(full, k) for k in "a b c beta".split()},
+                     "contact_force": {k: value(contact_fit, k) for k in "a b c beta".split()} if contact else None,
+                     "chi2_dof_contact": contact_fit["chi2"] / max(contact_fit["dof"], 1) if contact_fit else math.nan,
                      "pure_exponential": {k: value(pure, k) for k in "a b beta".split()},
                      "chi2_dof_full": full["chi2"] / max(full["dof"], 1) if full else math.nan,
                      "chi2_dof_pure": pure["chi2"] / max(pure["dof"], 1) if pure else math.nan}
@@ -408,6 +424,23 @@ def main():
     fig.savefig(os.path.join(out, "fig4a.png"), dpi=150)
     plt.close(fig)
     results["table1"] = {f"{mu:g}": t for mu, t in table.items()}
+
+    # Fig. S6 of the paper: P(theta) of the total normal force against the contact force alone.
+    with_contact = [mu for mu in mus if "contact" in series[mu][-1].get("distributions", {})]
+    if with_contact:
+        fig, ax = plt.subplots(figsize=(5, 4))
+        for mu in sorted({with_contact[0], with_contact[-1]}):
+            p = series[mu][-1]
+            for which, marker in [("total", "o"), ("contact", "x")]:
+                d = p["distributions"][which]
+                ax.plot(d["theta"], d["pdf"], marker, ms=3, color=colours[mu],
+                        label=f"mu = {mu:g}, phi = {p['phi']:g}: {which} normal force")
+        ax.set(xlabel="theta", ylabel="P(theta)", yscale="log", ylim=(1e-3, 2),
+               title="Fig. S6: with and without the lubrication force")
+        ax.legend(fontsize=6)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "figS6.png"), dpi=150)
+        plt.close(fig)
 
     # Figs. 4b, c: the CLM scan.
     results["clm"] = {"points": len(clm)}
@@ -492,6 +525,11 @@ def write_tables(out, results):
         f = t["full"]
         t1.append(f"| thicket, mu = {mu} | {fmt(f['a'])} | {fmt(f['b'])} | {fmt(f['c'])} | {fmt(f['beta'])} | "
                   f"{t['chi2_dof_full']:.2f} |")
+    for mu, t in results["table1"].items():
+        f = t.get("contact_force")
+        if f:
+            t1.append(f"| thicket, mu = {mu}, contact force only | {fmt(f['a'])} | {fmt(f['b'])} | {fmt(f['c'])} | "
+                      f"{fmt(f['beta'])} | {t['chi2_dof_contact']:.2f} |")
     for mu, t in results["table1"].items():
         f = t["pure_exponential"]
         t1.append(f"| thicket, mu = {mu}, b = 0 | {fmt(f['a'])} | 0 | - | {fmt(f['beta'])} | {t['chi2_dof_pure']:.2f} |")

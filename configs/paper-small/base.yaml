@@ -23,4 +23,8 @@ observers:
   - {type: coordination, every: {strain: 0.02}, after: {strain: 1.0}}
   # P(theta) of the total normal force (the paper's), a snapshot every 0.1 strain as in the paper.
   - {type: force_distribution, every: {strain: 0.1}, after: {strain: 1.0}, bins: 60, theta_max: 6.0}
+  # The same of the contact force alone (the paper's Fig. S6 check that lubrication does not
+  # change P(theta)).
+  - {type: force_distribution, name: force_distribution_contact, normal_force: contact, every: {strain: 0.1},
+     after: {strain: 1.0}, bins: 60, theta_max: 6.0}
   - {type: mobilization, every: {strain: 0.1}, after: {strain: 1.0}}

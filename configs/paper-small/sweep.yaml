@@ -2,7 +2,7 @@
 #   thicket sweep configs/paper-small/sweep.yaml --jobs 2
 #   /usr/bin/python3 scripts/paper_figures.py configs/paper-small/results/index.yaml
 # 500 spheres, 6 strain units of averaging, 6 friction coefficients x 6-7 volume fractions up to
-# near each phi_J(mu), and the critical load model scan (Fig. 4b,c). Measured: see
+# near each phi_J(mu), and the critical load model scan (Figs. 4b,c): 62 points. Measured: see
 # docs/reproduction.md (about 40 minutes with --jobs 2 on a 2-core machine).
 base: base.yaml
 output: results
@@ -14,10 +14,14 @@ grid:
   - {forces.contact.friction: [0.2], volume_fraction: [0.56, 0.58, 0.60, 0.605, 0.61, 0.615]}
   - {forces.contact.friction: [0.5], volume_fraction: [0.54, 0.56, 0.575, 0.58, 0.585, 0.59]}
   - {forces.contact.friction: [1.0], volume_fraction: [0.53, 0.55, 0.565, 0.57, 0.575, 0.58]}
-  - {forces.contact.friction: [10.0], volume_fraction: [0.52, 0.54, 0.555, 0.56, 0.565, 0.57]}
+  # At mu = 10, phi >= 0.56 shear-jams 500 spheres (overlaps beyond 10%: docs/reproduction.md).
+  - {forces.contact.friction: [10.0], volume_fraction: [0.52, 0.53, 0.54, 0.545, 0.55, 0.555]}
   # Figs. 4b,c: the critical load model at mu = 0.5, the onset stress sigma* = F_CLM/(1.5 pi d^2)
   # against the stress the flow sets (eta_s ~ 20-150 here at shear rate 1).
   - {forces.contact.friction: [0.5], volume_fraction: [0.54],
      forces.contact.critical_load: [1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0, 3000.0]}
   - {forces.contact.friction: [0.5], volume_fraction: [0.52, 0.56],
      forces.contact.critical_load: [3.0, 30.0, 300.0, 3000.0]}
+  # The frictional fraction changes between F_CLM = 30 and 300 (sigma/sigma* ~ 15 to 0.3).
+  - {forces.contact.friction: [0.5], volume_fraction: [0.54], forces.contact.critical_load: [60.0, 150.0, 200.0]}
+  - {forces.contact.friction: [0.5], volume_fraction: [0.52, 0.56], forces.contact.critical_load: [100.0, 150.0, 200.0]}

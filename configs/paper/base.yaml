@@ -24,4 +24,8 @@ observers:
   - {type: coordination, every: {strain: 0.02}, after: {strain: 2.0}}
   # P(theta) of the total normal force, a snapshot every 0.1 strain (the paper's).
   - {type: force_distribution, every: {strain: 0.1}, after: {strain: 2.0}, bins: 60, theta_max: 6.0}
+  # The same of the contact force alone (the paper's Fig. S6 check that lubrication does not
+  # change P(theta)).
+  - {type: force_distribution, name: force_distribution_contact, normal_force: contact, every: {strain: 0.1},
+     after: {strain: 2.0}, bins: 60, theta_max: 6.0}
   - {type: mobilization, every: {strain: 0.1}, after: {strain: 2.0}}

@@ -3,7 +3,7 @@
 #   /usr/bin/python3 scripts/paper_figures.py configs/paper/results/index.yaml
 # 1872 spheres, 10 strain units of averaging after 2 of warm-up, 11 friction coefficients from
 # 1e-4 to 10 with 9 volume fractions each up to near phi_J(mu), and the critical load model
-# scan at mu = 0.5 (phi = 0.54, with 0.50, 0.52 and 0.56 for Fig. 4c): 128 points. The volume
+# scan at mu = 0.5 (phi = 0.54, with 0.50, 0.52 and 0.56 for Fig. 4c): 138 points. The volume
 # fractions approach each phi_J(mu) measured by the reduced set (configs/paper-small) to about
 # 0.005; the packer reaches phi = 0.65 at most. Cost: see docs/reproduction.md (several hours on
 # 2 cores; the points are independent, so K ranks take about 1/K of it).
@@ -18,11 +18,11 @@ grid:
   - {forces.contact.friction: [0.5], volume_fraction: [0.52, 0.54, 0.56, 0.57, 0.575, 0.58, 0.585, 0.59, 0.595]}
   - {forces.contact.friction: [0.75], volume_fraction: [0.52, 0.54, 0.55, 0.56, 0.57, 0.575, 0.58, 0.585, 0.59]}
   - {forces.contact.friction: [1.0], volume_fraction: [0.51, 0.53, 0.55, 0.56, 0.565, 0.57, 0.575, 0.58, 0.585]}
-  - {forces.contact.friction: [2.0], volume_fraction: [0.51, 0.53, 0.545, 0.555, 0.56, 0.565, 0.57, 0.575, 0.58]}
-  - {forces.contact.friction: [10.0], volume_fraction: [0.50, 0.52, 0.54, 0.55, 0.555, 0.56, 0.565, 0.57, 0.575]}
+  - {forces.contact.friction: [2.0], volume_fraction: [0.51, 0.53, 0.54, 0.55, 0.555, 0.56, 0.565, 0.57, 0.575]}
+  - {forces.contact.friction: [10.0], volume_fraction: [0.50, 0.52, 0.53, 0.54, 0.545, 0.55, 0.555, 0.56, 0.565]}
   # Figs. 4b,c: the critical load model at mu = 0.5; the onset stress sigma* = F_CLM/(1.5 pi d^2)
   # spans the stress the flow sets, from f ~ 0 to f ~ 1.
   - {forces.contact.friction: [0.5], volume_fraction: [0.54],
-     forces.contact.critical_load: [1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0, 1000.0, 3000.0]}
+     forces.contact.critical_load: [1.0, 3.0, 10.0, 30.0, 60.0, 100.0, 150.0, 200.0, 250.0, 300.0, 1000.0, 3000.0]}
   - {forces.contact.friction: [0.5], volume_fraction: [0.50, 0.52, 0.56],
-     forces.contact.critical_load: [3.0, 10.0, 30.0, 100.0, 300.0, 3000.0]}
+     forces.contact.critical_load: [3.0, 10.0, 30.0, 60.0, 100.0, 150.0, 200.0, 300.0, 3000.0]}

@@ -30,6 +30,8 @@ observers:
   - {type: rheology, every: {strain: 0.02}, after: {strain: 0.1}}
   - {type: coordination, every: {strain: 0.02}, after: {strain: 0.1}}
   - {type: force_distribution, every: {strain: 0.05}, after: {strain: 0.1}, bins: 12, theta_max: 4.0}
+  - {type: force_distribution, name: contact_only, normal_force: contact, every: {strain: 0.05},
+     after: {strain: 0.1}, bins: 12, theta_max: 4.0}
   - {type: mobilization, every: {strain: 0.05}, after: {strain: 0.1}}
 """
 
@@ -41,7 +43,7 @@ grid:
   - {volume_fraction: [0.54], forces.contact.critical_load: [1.0, 10.0, 100.0]}
 """
 
-FIGURES = ["fig1a.png", "fig1b.png", "fig2.png", "fig3.png", "fig4a.png", "fig4b.png", "fig4c.png"]
+FIGURES = ["fig1a.png", "fig1b.png", "fig2.png", "fig3.png", "fig4a.png", "fig4b.png", "fig4c.png", "figS6.png"]
 
 
 class Context:
@@ -114,6 +116,7 @@ def draws_every_figure_and_tables_of_what_the_points_measured(ctx):
         check(abs(row["sigma_over_sigma_star"] * row["critical_load"] / (1.5 * 3.141592653589793) - row["sigma"])
               <= 1e-9 * abs(row["sigma"]), row)
     table = open(ctx.path("figures", "table1.md")).read()
+    check("| thicket, mu = 0.0001, contact force only |" in table, table)
     check("| thicket, mu = 0.0001 |" in table and "| paper, mu = 1e-4 | 1.12 | 0.54 | 33.0 | 1.0 |" in table, table)
 
 
