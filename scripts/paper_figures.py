@@ -362,13 +362,18 @@ def main():
         for regime, option in [("below", "--max-delta-phi"), ("above", "--min-delta-phi")]:
             chosen = [r for r in rows if (r[0] <= DEFICIT_CROSSOVER) == (regime == "below")]
             key = f"{group}_{regime}_{DEFICIT_CROSSOVER:g}"
-            if len(chosen) < 3:
-                results["deficit"][key] = {"rows": len(chosen), "n": math.nan, "n_err": math.nan}
+            span = (min(r[0] for r in chosen), max(r[0] for r in chosen)) if chosen else (math.nan, math.nan)
+            results["deficit"][key] = {"rows": len(chosen), "n": math.nan, "n_err": math.nan,
+                                       "delta_phi_range": span}
+            # An exponent needs a range: at least 4 rows over a factor 1.5 in delta phi.
+            if len(chosen) < 4 or span[1] < 1.5 * span[0]:
+                problems.add(f"contact deficit {key}: {len(chosen)} rows over delta phi {span[0]:.3g}-{span[1]:.3g}, "
+                             "too few or too narrow for an exponent")
                 continue
             result = fit("contact-deficit", f"contact_deficit_{key}", ["delta_phi", "delta_Z", "err"], chosen,
                          option, DEFICIT_CROSSOVER)
             n, n_err = value(result, "n")
-            results["deficit"][key] = {"rows": len(chosen), "n": n, "n_err": n_err}
+            results["deficit"][key].update({"n": n, "n_err": n_err})
             if result:
                 pre = value(result, "prefactor")[0]
                 x = np.array(sorted(r[0] for r in chosen))
@@ -540,10 +545,12 @@ def write_tables(out, results):
                 "each friction coefficient; errors: one standard error).\n\n" + "\n".join(t1) + "\n")
 
     lines = [f"Measurements from {results['points']} points of {results['particles']} spheres.", "",
-             "| mu | points | phi_J (Eq. 1, p = -2) | phi_J (p free) | p | alpha | Z_J | Z_J from |",
-             "|---|---|---|---|---|---|---|---|"]
+             "| mu | points | phi_J (Eq. 1, p = -2; error scaled by sqrt(chi2/dof) when > 1) | chi2/dof | phi_J (p free) | p | alpha | Z_J | Z_J from |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for mu, e in results["mu"].items():
-        lines.append(f"| {mu} | {e['points']} | {fmt((e['phi_J'], e['phi_J_err']), 4)} | "
+        scaled = e["phi_J_err"] * math.sqrt(max(e["viscosity_chi2_dof"], 1.0))
+        lines.append(f"| {mu} | {e['points']} | {fmt((e['phi_J'], e['phi_J_err']), 4)} (± {scaled:.2g} scaled) | "
+                     f"{e['viscosity_chi2_dof']:.1f} | "
                      f"{fmt((e['phi_J_free_p'], e['phi_J_free_p_err']), 4)} | {fmt((e['p_free'], e['p_free_err']))} | "
                      f"{fmt((e['alpha'], e['alpha_err']))} | {fmt((e['Z_J'], e['Z_J_err']))} | {e['Z_J_source']} |")
     lines += ["", "| quantity | thicket | paper |", "|---|---|---|"]
@@ -556,7 +563,9 @@ def write_tables(out, results):
     lines.append(f"| q (Eq. 2) | {fmt((results['q'], results['q_err']), 4)} | {PAPER['q']} |")
     for key, d in results["deficit"].items():
         paper = PAPER["n_low"] if "below" in key else PAPER["n_high"]
-        lines.append(f"| n, {key.replace('_', ' ')} ({d['rows']} rows) | {fmt((d['n'], d['n_err']))} | ~{paper} |")
+        lo, hi = d["delta_phi_range"]
+        lines.append(f"| n, {key.replace('_', ' ')} ({d['rows']} rows, delta phi {lo:.3g}-{hi:.3g}) | "
+                     f"{fmt((d['n'], d['n_err']))} | ~{paper} |")
     for key in ("alpha_low_mu_fit", "alpha_high_mu_fit"):
         if key in results["clm"]:
             lines.append(f"| alpha (Eq. 4, {key.split('_')[1]}-mu P(theta)) | {fmt(tuple(results['clm'][key]))} | "

@@ -3,8 +3,8 @@
 # (docs/reproduction.md): installs what is missing, builds the release preset, runs the sweep
 # (resumable: run the same command again after a crash or a kill) and draws the figures.
 #   scripts/reproduce_paper.sh [small|full]    (JOBS=N runs N points at once; default: the cores)
-# small: configs/paper-small (500 spheres, 53 points, ~40 min on 2 cores);
-# full:  configs/paper (1872 spheres, 128 points; hours: see docs/reproduction.md).
+# small: configs/paper-small (500 spheres, 74 points; docs/reproduction.md has the measured time);
+# full:  configs/paper (1872 spheres, 159 points; many hours: see docs/reproduction.md).
 # The figures go to configs/paper[-small]/results/figures/.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)

@@ -2,24 +2,24 @@
 #   thicket sweep configs/paper/sweep.yaml --jobs 2          # or: mpirun -np K thicket sweep ...
 #   /usr/bin/python3 scripts/paper_figures.py configs/paper/results/index.yaml
 # 1872 spheres, 10 strain units of averaging after 2 of warm-up, 11 friction coefficients from
-# 1e-4 to 10 with 9 volume fractions each up to near phi_J(mu), and the critical load model
-# scan at mu = 0.5 (phi = 0.54, with 0.50, 0.52 and 0.56 for Fig. 4c): 138 points. The volume
+# 1e-4 to 10 with 10-11 volume fractions each from phi = 0.45 up to near phi_J(mu), and the critical load model
+# scan at mu = 0.5 (phi = 0.54, with 0.50, 0.52 and 0.56 for Fig. 4c): 159 points. The volume
 # fractions approach each phi_J(mu) measured by the reduced set (configs/paper-small) to about
 # 0.005; the packer reaches phi = 0.65 at most. Cost: see docs/reproduction.md (several hours on
 # 2 cores; the points are independent, so K ranks take about 1/K of it).
 base: base.yaml
 output: results
 grid:
-  - {forces.contact.friction: [1.0e-4, 0.01], volume_fraction: [0.55, 0.58, 0.60, 0.62, 0.63, 0.635, 0.64, 0.645, 0.65]}
-  - {forces.contact.friction: [0.05], volume_fraction: [0.55, 0.58, 0.60, 0.61, 0.62, 0.625, 0.63, 0.635, 0.64]}
-  - {forces.contact.friction: [0.1], volume_fraction: [0.54, 0.57, 0.59, 0.60, 0.61, 0.615, 0.62, 0.625, 0.63]}
-  - {forces.contact.friction: [0.2], volume_fraction: [0.53, 0.56, 0.58, 0.59, 0.60, 0.605, 0.61, 0.615, 0.62]}
-  - {forces.contact.friction: [0.3], volume_fraction: [0.53, 0.55, 0.57, 0.58, 0.59, 0.595, 0.60, 0.605, 0.61]}
-  - {forces.contact.friction: [0.5], volume_fraction: [0.52, 0.54, 0.56, 0.57, 0.575, 0.58, 0.585, 0.59, 0.595]}
-  - {forces.contact.friction: [0.75], volume_fraction: [0.52, 0.54, 0.55, 0.56, 0.57, 0.575, 0.58, 0.585, 0.59]}
-  - {forces.contact.friction: [1.0], volume_fraction: [0.51, 0.53, 0.55, 0.56, 0.565, 0.57, 0.575, 0.58, 0.585]}
-  - {forces.contact.friction: [2.0], volume_fraction: [0.51, 0.53, 0.54, 0.55, 0.555, 0.56, 0.565, 0.57, 0.575]}
-  - {forces.contact.friction: [10.0], volume_fraction: [0.50, 0.52, 0.53, 0.54, 0.545, 0.55, 0.555, 0.56, 0.565]}
+  - {forces.contact.friction: [1.0e-4, 0.01], volume_fraction: [0.45, 0.50, 0.55, 0.58, 0.60, 0.62, 0.63, 0.635, 0.64, 0.645, 0.65]}
+  - {forces.contact.friction: [0.05], volume_fraction: [0.45, 0.50, 0.55, 0.58, 0.60, 0.61, 0.62, 0.625, 0.63, 0.635, 0.64]}
+  - {forces.contact.friction: [0.1], volume_fraction: [0.45, 0.50, 0.54, 0.57, 0.59, 0.60, 0.61, 0.615, 0.62, 0.625, 0.63]}
+  - {forces.contact.friction: [0.2], volume_fraction: [0.45, 0.50, 0.53, 0.56, 0.58, 0.59, 0.60, 0.605, 0.61, 0.615, 0.62]}
+  - {forces.contact.friction: [0.3], volume_fraction: [0.45, 0.50, 0.53, 0.55, 0.57, 0.58, 0.59, 0.595, 0.60, 0.605, 0.61]}
+  - {forces.contact.friction: [0.5], volume_fraction: [0.45, 0.50, 0.52, 0.54, 0.56, 0.57, 0.575, 0.58, 0.585, 0.59, 0.595]}
+  - {forces.contact.friction: [0.75], volume_fraction: [0.45, 0.50, 0.52, 0.54, 0.55, 0.56, 0.57, 0.575, 0.58, 0.585, 0.59]}
+  - {forces.contact.friction: [1.0], volume_fraction: [0.45, 0.50, 0.51, 0.53, 0.55, 0.56, 0.565, 0.57, 0.575, 0.58, 0.585]}
+  - {forces.contact.friction: [2.0], volume_fraction: [0.45, 0.50, 0.51, 0.53, 0.54, 0.55, 0.555, 0.56, 0.565, 0.57, 0.575]}
+  - {forces.contact.friction: [10.0], volume_fraction: [0.45, 0.50, 0.52, 0.53, 0.54, 0.545, 0.55, 0.555, 0.56, 0.565]}
   # Figs. 4b,c: the critical load model at mu = 0.5; the onset stress sigma* = F_CLM/(1.5 pi d^2)
   # spans the stress the flow sets, from f ~ 0 to f ~ 1.
   - {forces.contact.friction: [0.5], volume_fraction: [0.54],
