@@ -326,7 +326,7 @@ def main():
                     mfc="none" if e["Z_J_source"] == "Eq. 2" else colours[mu], color=colours[mu])
     a1.set(xscale="log", ylabel="phi_J", title="Fig. 2: jamming point against friction")
     a2.set(xscale="log", xlabel="mu", ylabel="Z_J (open: from Eq. 2)")
-    inset = a2.inset_axes([0.55, 0.5, 0.42, 0.45])
+    inset = a2.inset_axes([0.1, 0.1, 0.4, 0.42])  # lower left: Z_J falls with mu, so that corner is empty
     for e in known:
         inset.errorbar(e["phi_J"], e["Z_J"], xerr=e["phi_J_err"], yerr=e["Z_J_err"], fmt="o", ms=3,
                        color=colours[e["mu"]])
@@ -524,22 +524,33 @@ def fmt(pair, digits=3):
     return f"{v:.{digits}g} ± {e:.2g}"
 
 
+def eq3_note(f):
+    """What a reader must know about an Eq. 3 fit: Eq. 3 with 0 < b <= 1 is a depletion of small
+    forces; the least-squares minimum may lie elsewhere, or leave a parameter undetermined."""
+    notes = []
+    if f["b"][0] < 0:
+        notes.append("b < 0: a hump at small theta, outside Eq. 3's dip form")
+    if any(e == e and v == v and abs(e) > abs(v) for v, e in f.values()):
+        notes.append("a parameter undetermined (error > value)")
+    return "; ".join(notes)
+
+
 def write_tables(out, results):
-    t1 = ["| | a | b | c | beta | chi2/dof |", "|---|---|---|---|---|---|"]
+    t1 = ["| | a | b | c | beta | chi2/dof | note |", "|---|---|---|---|---|---|---|"]
     for mu, t in results["table1"].items():
         f = t["full"]
         t1.append(f"| thicket, mu = {mu} | {fmt(f['a'])} | {fmt(f['b'])} | {fmt(f['c'])} | {fmt(f['beta'])} | "
-                  f"{t['chi2_dof_full']:.2f} |")
+                  f"{t['chi2_dof_full']:.2f} | {eq3_note(f)} |")
     for mu, t in results["table1"].items():
         f = t.get("contact_force")
         if f:
             t1.append(f"| thicket, mu = {mu}, contact force only | {fmt(f['a'])} | {fmt(f['b'])} | {fmt(f['c'])} | "
-                      f"{fmt(f['beta'])} | {t['chi2_dof_contact']:.2f} |")
+                      f"{fmt(f['beta'])} | {t['chi2_dof_contact']:.2f} | {eq3_note(f)} |")
     for mu, t in results["table1"].items():
         f = t["pure_exponential"]
-        t1.append(f"| thicket, mu = {mu}, b = 0 | {fmt(f['a'])} | 0 | - | {fmt(f['beta'])} | {t['chi2_dof_pure']:.2f} |")
+        t1.append(f"| thicket, mu = {mu}, b = 0 | {fmt(f['a'])} | 0 | - | {fmt(f['beta'])} | {t['chi2_dof_pure']:.2f} | |")
     for name, (a, b, c, beta) in PAPER["table1"].items():
-        t1.append(f"| paper, {name} | {a} | {b} | {c if c is not None else '-'} | {beta} | |")
+        t1.append(f"| paper, {name} | {a} | {b} | {c if c is not None else '-'} | {beta} | | |")
     with open(os.path.join(out, "table1.md"), "w") as f:
         f.write("Table 1: fit parameters of Eq. 3 for P(theta) near jamming (the point nearest phi_J of "
                 "each friction coefficient; errors: one standard error).\n\n" + "\n".join(t1) + "\n")
