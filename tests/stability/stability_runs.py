@@ -517,7 +517,7 @@ def two_spheres_packed(thicket, workdir):
 
 def friction_small_jamming(thicket, workdir):
     """mu = 1e-4 at phi = 0.638, 0.004 below phi_J(mu -> 0) = 0.642 (paper's Eq. 2 with Z_J = 6),
-    near the packer's limit 0.64 (it starts with overlaps of up to 1%). k_n = 1e6, 10x the other
+    near where the packer's 2% growth steps jam (it starts with overlaps of up to 1%). k_n = 1e6, 10x the other
     cases, because the stress is ~10x larger (eta_s ~ 100 at k_n = 1e5 gave overlaps of 3%): the
     step t_c/50 = 1.02e-5 is then still about the lubrication's 1.11e-5, so it costs nothing."""
     below_jamming(0.638, PHI_J_FRICTIONLESS, at_most=0.005)
