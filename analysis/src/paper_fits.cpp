@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -231,6 +232,9 @@ ForceDistributionFit fit_force_distribution(std::span<const double> theta, std::
                                             std::span<const double> pdf_error,
                                             const ForceDistributionFitOptions& options) {
   check_columns(theta, pdf, pdf_error, "force-distribution fit");
+  if (options.dip && options.pure_exponential) {
+    throw std::invalid_argument("force-distribution fit: dip and pure_exponential exclude each other");
+  }
   const CurveData data = all_rows(theta, pdf, pdf_error);
   ForceDistributionFit result;
   if (options.pure_exponential) {
@@ -277,14 +281,36 @@ ForceDistributionFit fit_force_distribution(std::span<const double> theta, std::
       }
       const Eigen::Vector2d amplitudes = basis.colPivHouseholderQr().solve(target);
       const double chi2 = (basis * amplitudes - target).squaredNorm();
-      if (amplitudes[0] > 0.0 && chi2 < best_chi2) {
+      const double b = amplitudes[1] / amplitudes[0];
+      if (amplitudes[0] > 0.0 && chi2 < best_chi2 && (!options.dip || (b >= 0.0 && b <= 1.0))) {
         best_chi2 = chi2;
         start << amplitudes[0], amplitudes[1] / amplitudes[0], c, beta;
       }
     }
   }
-  if (!std::isfinite(best_chi2)) throw FitError("no starting point with a > 0 found for Eq. 3");
-  const LeastSquaresFit fit = fit_curve(force_distribution_model(false), data, start);
+  if (!std::isfinite(best_chi2)) {
+    throw FitError(options.dip ? "no starting point with a > 0 and 0 <= b <= 1 found for Eq. 3"
+                               : "no starting point with a > 0 found for Eq. 3");
+  }
+  const auto at_lower_bound = [&] {
+    ForceDistributionFit bound = fit_force_distribution(theta, pdf, pdf_error, {.pure_exponential = true});
+    bound.at_bound = true;
+    return bound;
+  };
+  std::optional<LeastSquaresFit> attempt;
+  try {
+    attempt = fit_curve(force_distribution_model(false), data, start);
+  } catch (const FitError&) {
+    // From a start inside 0 <= b <= 1, data whose minimum is outside it drive b to 0, where c is
+    // undetermined and the minimiser stalls: the best fit in the range is then at b = 0.
+    if (!options.dip) throw;
+    return at_lower_bound();
+  }
+  const LeastSquaresFit& fit = *attempt;
+  if (options.dip && fit.parameters[1] < 0.0) return at_lower_bound();
+  if (options.dip && fit.parameters[1] > 1.0) {
+    throw FitError("the Eq. 3 minimum has b > 1 (P < 0 at theta = 0); no dip-shaped fit");
+  }
   result.a = fitted(fit, 0);
   result.b = fitted(fit, 1);
   result.c = fitted(fit, 2);

@@ -100,6 +100,7 @@ struct FitOptions {
   double min_delta_phi = 0.0;
   double max_delta_phi = std::numeric_limits<double>::infinity();
   bool pure_exponential = false;
+  bool dip = false;
   double a = 1.0;
   double b = 0.0;
   std::optional<double> c;
@@ -184,14 +185,16 @@ void run_fit(const FitKind& kind, const analysis::CsvTable& table, const std::ve
     emit_value(yaml, "prefactor", fit.prefactor);
     emit_quality(yaml, fit.quality);
   } else if (name == "force-distribution") {
+    if (options.dip && options.pure_exponential) throw UsageError("--dip and --pure-exponential exclude each other");
     const Columns data = read_columns(table, columns, error_required, false, false);
     const analysis::ForceDistributionFit fit =
-        analysis::fit_force_distribution(data.x, data.y, data.error, {options.pure_exponential});
+        analysis::fit_force_distribution(data.x, data.y, data.error, {options.pure_exponential, options.dip});
     yaml << YAML::Key << "rows" << YAML::Value << fit.quality.rows;
     emit_value(yaml, "a", fit.a);
     emit_value(yaml, "b", fit.b);
-    if (!options.pure_exponential) emit_value(yaml, "c", fit.c);
+    if (!options.pure_exponential && !fit.at_bound) emit_value(yaml, "c", fit.c);
     emit_value(yaml, "beta", fit.beta);
+    if (options.dip) yaml << YAML::Key << "at_bound" << YAML::Value << fit.at_bound;
     emit_quality(yaml, fit.quality);
   } else {  // frictional-fraction
     if (!options.beta || !options.sigma_star) throw UsageError("frictional-fraction needs --beta and --sigma-star (and --b, --c for Eq. 3's hole)");
@@ -225,6 +228,8 @@ int fit(const std::vector<std::string>& arguments, std::ostream& out) {
       "min-delta-phi", po::value(&o.min_delta_phi), "contact-deficit: use rows with delta_phi >= this")(
       "max-delta-phi", po::value(&o.max_delta_phi), "contact-deficit: use rows with delta_phi <= this")(
       "pure-exponential", po::bool_switch(&o.pure_exponential), "force-distribution: hold b = 0 (high-mu limit)")(
+      "dip", po::bool_switch(&o.dip),
+      "force-distribution: keep 0 <= b <= 1 (a dip, as in Table 1); a minimum at b < 0 gives b = 0 (at_bound: true)")(
       "a", po::value(&o.a), "frictional-fraction: Eq. 3's a (cancels in Eq. 4; default 1)")(
       "b", po::value(&o.b), "frictional-fraction: Eq. 3's b (default 0)")(
       "c", po::value<double>(), "frictional-fraction: Eq. 3's c (needed when b != 0)")(

@@ -119,6 +119,12 @@ TEST_F(FitCommand, ForceDistributionPrintsTheFourParameters) {
   EXPECT_NEAR(yaml["b"]["value"].as<double>(), 0.54, 1e-6);
   EXPECT_NEAR(yaml["c"]["value"].as<double>(), 33.0, 1e-4);
   EXPECT_NEAR(yaml["beta"]["value"].as<double>(), 1.0, 1e-6);
+  // With --dip the same data (a dip, 0 < b < 1) give the same fit, not at the bound.
+  const CommandResult dip = run({"force-distribution", write("pdf.csv", text.str()), "--dip"});
+  ASSERT_EQ(dip.code, 0) << dip.err;
+  const YAML::Node dipped = YAML::Load(dip.out);
+  EXPECT_FALSE(dipped["at_bound"].as<bool>());
+  EXPECT_NEAR(dipped["b"]["value"].as<double>(), 0.54, 1e-6);
 }
 
 TEST_F(FitCommand, FrictionalFractionFitsAlpha) {
@@ -167,7 +173,8 @@ TEST_F(FitCommand, UsageMistakesExitOne) {
                                              {"viscosity", data, "--exponent", "minus-two"},
                                              {"jamming-contacts", data},
                                              {"frictional-fraction", data, "--beta", "1"},
-                                             {"viscosity", data, "--columns", "phi"}}) {
+                                             {"viscosity", data, "--columns", "phi"},
+                                             {"force-distribution", data, "--dip", "--pure-exponential"}}) {
     const CommandResult result = run(arguments);
     SCOPED_TRACE(result.err);
     EXPECT_EQ(result.code, 1);

@@ -254,6 +254,37 @@ TEST(ForceDistributionFit, PureExponentialHoldsBAtZero) {
   expect_calibrated(checks, pulls_over_realisations(checks, fit));
 }
 
+TEST(ForceDistributionFit, DipKeepsBInItsRangeOrAtItsBound) {
+  const std::vector<double> theta = linear_grid(0.025, 4.975, 100);
+  std::mt19937 generator(21u);
+  const auto noise = [](double y) { return 0.02 * y + 0.002; };
+  // A dip (Table 1, mu = 1e-4): the same fit with and without the range.
+  const ForceDistributionParameters dip{1.12, 0.54, 33.0, 1.0};
+  const Noisy dipped = noisy(theta, [&](double t) { return force_density(dip, t); }, noise, generator);
+  const ForceDistributionFit free_fit = fit_force_distribution(theta, dipped.y, dipped.error);
+  const ForceDistributionFit ranged = fit_force_distribution(theta, dipped.y, dipped.error, {.dip = true});
+  EXPECT_FALSE(ranged.at_bound);
+  EXPECT_NEAR(ranged.b.value, free_fit.b.value, 1e-9);
+  EXPECT_NEAR(ranged.c.value, free_fit.c.value, 1e-6);
+  // A hump at small theta (b < 0): unconstrained the fit finds it; with the range the best fit
+  // lies at b = 0, which is the pure exponential fit, flagged as at the bound.
+  const ForceDistributionParameters hump{0.8, -0.6, 4.0, 1.2};
+  const Noisy humped = noisy(theta, [&](double t) { return force_density(hump, t); }, noise, generator);
+  const ForceDistributionFit found = fit_force_distribution(theta, humped.y, humped.error);
+  EXPECT_LT(std::abs(found.b.value - hump.b), 3.0 * found.b.standard_error);
+  const ForceDistributionFit bounded = fit_force_distribution(theta, humped.y, humped.error, {.dip = true});
+  const ForceDistributionFit exponential =
+      fit_force_distribution(theta, humped.y, humped.error, {.pure_exponential = true});
+  EXPECT_TRUE(bounded.at_bound);
+  EXPECT_TRUE(bounded.b.fixed);
+  EXPECT_EQ(bounded.b.value, 0.0);
+  EXPECT_EQ(bounded.a.value, exponential.a.value);
+  EXPECT_EQ(bounded.beta.value, exponential.beta.value);
+  EXPECT_GT(bounded.quality.chi2, found.quality.chi2);
+  EXPECT_THROW((void)fit_force_distribution(theta, humped.y, humped.error, {.pure_exponential = true, .dip = true}),
+               std::invalid_argument);
+}
+
 // --- Eq. 4 -------------------------------------------------------------------------------------
 
 TEST(FrictionalFractionFit, RecoversAlphaWithTheLowMuDistribution) {

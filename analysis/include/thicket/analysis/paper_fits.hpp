@@ -84,6 +84,11 @@ ContactDeficitFit fit_contact_deficit(std::span<const double> delta_phi, std::sp
 // is held fixed (the high-mu limit of Table 1, where c is undetermined) and c is reported as fixed.
 struct ForceDistributionFitOptions {
   bool pure_exponential = false;
+  // Keep Eq. 3 a dip (0 <= b <= 1, as Table 1's values are): the fit starts from the best
+  // grid point with b in [0, 1]; if the minimum it reaches has b < 0 (a hump at small theta),
+  // the best fit in the range lies at its bound b = 0, the pure exponential, which is returned
+  // with `at_bound` set. b > 1 (P < 0 at theta = 0) is a FitError.
+  bool dip = false;
 };
 struct ForceDistributionFit {
   FittedValue a;
@@ -91,6 +96,7 @@ struct ForceDistributionFit {
   FittedValue c;
   FittedValue beta;
   FitQuality quality;
+  bool at_bound = false;  // dip: the minimum left 0 <= b <= 1, so b is held at 0
   [[nodiscard]] ForceDistributionParameters parameters() const { return {a.value, b.value, c.value, beta.value}; }
 };
 ForceDistributionFit fit_force_distribution(std::span<const double> theta, std::span<const double> pdf,
