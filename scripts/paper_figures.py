@@ -399,22 +399,34 @@ def main():
         ax.errorbar(p["theta"], p["pdf"], yerr=p["pdf_std"], fmt="o", ms=2.5, color=colours[mu], elinewidth=0.5,
                     label=f"mu = {mu:g}, phi_J - phi = {e['phi_J'] - p['phi']:.3f}")
         rows = pdf_rows(p)
-        full = fit("force-distribution", f"force_distribution_mu{mu:g}", ["theta", "pdf", "err"], rows)
+        # Eq. 3 as the dip of Table 1 (0 <= b <= 1), the unconstrained minimum, and b = 0.
+        full = fit("force-distribution", f"force_distribution_mu{mu:g}", ["theta", "pdf", "err"], rows, "--dip")
+        free = fit("force-distribution", f"force_distribution_free_mu{mu:g}", ["theta", "pdf", "err"], rows)
         pure = fit("force-distribution", f"force_distribution_exp_mu{mu:g}", ["theta", "pdf", "err"], rows,
                    "--pure-exponential")
         contact = p.get("distributions", {}).get("contact")
         contact_fit = fit("force-distribution", f"force_distribution_contact_mu{mu:g}", ["theta", "pdf", "err"],
-                          pdf_rows(contact)) if contact else None
+                          pdf_rows(contact), "--dip") if contact else None
+
+        def chi2_dof(result):
+            return result["chi2"] / max(result["dof"], 1) if result else math.nan
+
         table[mu] = {"full": {k: value(full, k) for k in "a b c beta".split()},
+                     "full_at_bound": bool(full and full.get("at_bound")),
+                     "chi2_dof_full": chi2_dof(full),
+                     "unconstrained": {k: value(free, k) for k in "a b c beta".split()},
+                     "chi2_dof_unconstrained": chi2_dof(free),
                      "contact_force": {k: value(contact_fit, k) for k in "a b c beta".split()} if contact else None,
-                     "chi2_dof_contact": contact_fit["chi2"] / max(contact_fit["dof"], 1) if contact_fit else math.nan,
+                     "contact_at_bound": bool(contact_fit and contact_fit.get("at_bound")),
+                     "chi2_dof_contact": chi2_dof(contact_fit),
                      "pure_exponential": {k: value(pure, k) for k in "a b beta".split()},
-                     "chi2_dof_full": full["chi2"] / max(full["dof"], 1) if full else math.nan,
-                     "chi2_dof_pure": pure["chi2"] / max(pure["dof"], 1) if pure else math.nan}
+                     "chi2_dof_pure": chi2_dof(pure)}
     theta = np.linspace(0.0, 6.0, 300)
     low, high = (mus[0], mus[-1]) if mus else (None, None)
     low_fit = table.get(low, {}).get("full")
     high_fit = table.get(high, {}).get("pure_exponential")
+    if table.get(low, {}).get("full_at_bound"):
+        low_fit = None  # no dip: the low-mu limit has no Eq. 3 fit of its own to draw
     if low_fit and low_fit["a"][0] == low_fit["a"][0]:
         ax.plot(theta, eq3(theta, *[low_fit[k][0] for k in "a b c beta".split()]), "-", color="k", lw=1,
                 label=f"Eq. 3, mu = {low:g} fit")
@@ -524,10 +536,12 @@ def fmt(pair, digits=3):
     return f"{v:.{digits}g} ± {e:.2g}"
 
 
-def eq3_note(f):
+def eq3_note(f, at_bound=False):
     """What a reader must know about an Eq. 3 fit: Eq. 3 with 0 < b <= 1 is a depletion of small
     forces; the least-squares minimum may lie elsewhere, or leave a parameter undetermined."""
     notes = []
+    if at_bound:
+        notes.append("no dip: the best fit with 0 <= b <= 1 is at b = 0")
     if f["b"][0] < 0:
         notes.append("b < 0: a hump at small theta, outside Eq. 3's dip form")
     if any(e == e and v == v and abs(e) > abs(v) for v, e in f.values()):
@@ -540,12 +554,17 @@ def write_tables(out, results):
     for mu, t in results["table1"].items():
         f = t["full"]
         t1.append(f"| thicket, mu = {mu} | {fmt(f['a'])} | {fmt(f['b'])} | {fmt(f['c'])} | {fmt(f['beta'])} | "
-                  f"{t['chi2_dof_full']:.2f} | {eq3_note(f)} |")
+                  f"{t['chi2_dof_full']:.2f} | {eq3_note(f, t['full_at_bound'])} |")
+    for mu, t in results["table1"].items():
+        f = t["unconstrained"]
+        if f["b"][0] < 0:  # shown where the unconstrained minimum is not the dip above
+            t1.append(f"| thicket, mu = {mu}, b free | {fmt(f['a'])} | {fmt(f['b'])} | {fmt(f['c'])} | "
+                      f"{fmt(f['beta'])} | {t['chi2_dof_unconstrained']:.2f} | {eq3_note(f)} |")
     for mu, t in results["table1"].items():
         f = t.get("contact_force")
         if f:
             t1.append(f"| thicket, mu = {mu}, contact force only | {fmt(f['a'])} | {fmt(f['b'])} | {fmt(f['c'])} | "
-                      f"{fmt(f['beta'])} | {t['chi2_dof_contact']:.2f} | {eq3_note(f)} |")
+                      f"{fmt(f['beta'])} | {t['chi2_dof_contact']:.2f} | {eq3_note(f, t['contact_at_bound'])} |")
     for mu, t in results["table1"].items():
         f = t["pure_exponential"]
         t1.append(f"| thicket, mu = {mu}, b = 0 | {fmt(f['a'])} | 0 | - | {fmt(f['beta'])} | {t['chi2_dof_pure']:.2f} | |")
@@ -553,7 +572,8 @@ def write_tables(out, results):
         t1.append(f"| paper, {name} | {a} | {b} | {c if c is not None else '-'} | {beta} | | |")
     with open(os.path.join(out, "table1.md"), "w") as f:
         f.write("Table 1: fit parameters of Eq. 3 for P(theta) near jamming (the point nearest phi_J of "
-                "each friction coefficient; errors: one standard error).\n\n" + "\n".join(t1) + "\n")
+                "each friction coefficient; errors: one standard error). Rows without a qualifier keep Eq. 3 a dip "
+                "(0 <= b <= 1, `thicket fit force-distribution --dip`), as Table 1's values are.\n\n" + "\n".join(t1) + "\n")
 
     lines = [f"Measurements from {results['points']} points of {results['particles']} spheres.", "",
              "| mu | points | phi_J (Eq. 1, p = -2; error scaled by sqrt(chi2/dof) when > 1) | chi2/dof | phi_J (p free) | p | alpha | Z_J | Z_J from |",
