@@ -188,14 +188,25 @@ def eq3(theta, a, b, c, beta):
     return a * (1.0 - b * np.exp(-c * theta**2)) * np.exp(-beta * theta)
 
 
-def eq4(ratio, alpha, b, c, beta):
-    """f(sigma) of Eq. 4 for P of Eq. 3, theta_CLM = alpha sigma*/sigma (numerically here, as an
-    independent check of the closed form `thicket fit` uses)."""
+def eq3_cumulative(b, c, beta):
+    """theta on [0, 60] and the trapezoidal integral of Eq. 3 (a = 1) from 0 to each theta; c may
+    be NaN when b = 0 (the pure exponential), where it does not enter. Numerical on purpose: an
+    independent check of the closed form `thicket fit` uses."""
     theta = np.linspace(0.0, 60.0, 60001)
     p = eq3(theta, 1.0, b, c if c == c else 0.0, beta)
-    cumulative = np.concatenate([[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(theta))])
-    total = cumulative[-1]
-    return 1.0 - np.interp(alpha / np.asarray(ratio), theta, cumulative) / total
+    return theta, np.concatenate([[0.0], np.cumsum(0.5 * (p[1:] + p[:-1]) * np.diff(theta))])
+
+
+def eq4(ratio, alpha, b, c, beta):
+    """f(sigma) of Eq. 4 for P of Eq. 3, theta_CLM = alpha sigma*/sigma."""
+    theta, cumulative = eq3_cumulative(b, c, beta)
+    return 1.0 - np.interp(alpha / np.asarray(ratio), theta, cumulative) / cumulative[-1]
+
+
+def save_figure(fig, out, name):
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name), dpi=150)
+    plt.close(fig)
 
 
 def pdf_rows(point):
@@ -260,9 +271,7 @@ def main():
             ax.plot(line, eq1(line, entry["phi_J"], entry["alpha"]), "-.", color=colours[mu], lw=1)
     ax.set(xlabel="phi", ylabel="eta_s", yscale="log", title="Fig. 1a: relative viscosity, Eq. 1 fits")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig1a.png"), dpi=150)
-    plt.close(fig)
+    save_figure(fig, out, "fig1a.png")
 
     # Fig. 1b: Z(phi) and Z_J by linear extrapolation over phi_J - phi <= 0.011 (mu <= 0.75).
     fig, ax = plt.subplots(figsize=(5, 4))
@@ -293,9 +302,7 @@ def main():
             ax.plot(line, entry["Z_J"] + slope * (line - entry["phi_J"]), "--", color=colours[mu], lw=1)
     ax.set(xlabel="phi", ylabel="Z", title="Fig. 1b: contact number; lines: Z_J extrapolation")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig1b.png"), dpi=150)
-    plt.close(fig)
+    save_figure(fig, out, "fig1b.png")
 
     # Eq. 2 on the extrapolated (phi_J, Z_J); then Z_J = 2 q phi_J / (1 - phi_J) where Z_J
     # could not be extrapolated (mu > 0.75), as the paper does.
@@ -338,9 +345,7 @@ def main():
     inset.set_ylabel("Z_J", fontsize=7)
     inset.tick_params(labelsize=6)
     inset.legend(fontsize=5)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig2.png"), dpi=150)
-    plt.close(fig)
+    save_figure(fig, out, "fig2.png")
 
     # Fig. 3: the contact number deficit.
     fig, ax = plt.subplots(figsize=(5, 4))
@@ -382,9 +387,7 @@ def main():
     ax.set(xscale="log", yscale="log", xlabel="phi_J - phi", ylabel="Z_J - Z",
            title="Fig. 3: contact number deficit")
     ax.legend(fontsize=6)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig3.png"), dpi=150)
-    plt.close(fig)
+    save_figure(fig, out, "fig3.png")
 
     # Fig. 4a and Table 1: P(theta) of the point nearest jamming per mu, Eq. 3.
     fig, ax = plt.subplots(figsize=(5, 4))
@@ -437,9 +440,7 @@ def main():
     ax.set(xlabel="theta = F_n / <F_n>", ylabel="P(theta)", yscale="log", ylim=(1e-3, 2),
            title="Fig. 4a: normal force distribution near jamming")
     ax.legend(fontsize=6)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, "fig4a.png"), dpi=150)
-    plt.close(fig)
+    save_figure(fig, out, "fig4a.png")
     results["table1"] = {f"{mu:g}": t for mu, t in table.items()}
 
     # Fig. S6 of the paper: P(theta) of the total normal force against the contact force alone.
@@ -455,9 +456,7 @@ def main():
         ax.set(xlabel="theta", ylabel="P(theta)", yscale="log", ylim=(1e-3, 2),
                title="Fig. S6: with and without the lubrication force")
         ax.legend(fontsize=6)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "figS6.png"), dpi=150)
-        plt.close(fig)
+        save_figure(fig, out, "figS6.png")
 
     # Figs. 4b, c: the CLM scan.
     results["clm"] = {"points": len(clm)}
@@ -479,15 +478,12 @@ def main():
         for label, style, key in [(f"mu = {low:g} fit", "-", "low"), (f"mu = {high:g} fit", "--", "high")]:
             if key in params:
                 b, c, beta = params[key]
-                a = 1.0 / (np.trapz(eq3(np.linspace(0, 60, 60001), 1.0, b, c if c == c else 0.0, beta),
-                                    np.linspace(0, 60, 60001)))
+                a = 1.0 / eq3_cumulative(b, c, beta)[1][-1]  # normalised, as the histograms are
                 ax.plot(theta, eq3(theta, a, b, c if c == c else 0.0, beta), style, color="k", lw=1, label=label)
         ax.set(xlabel="theta", ylabel="P(theta)", yscale="log", ylim=(1e-3, 2),
                title=f"Fig. 4b: CLM, phi = {scan_phi:g}, mu = {scan[0]['mu']:g}" if scan else "Fig. 4b")
         ax.legend(fontsize=6)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "fig4b.png"), dpi=150)
-        plt.close(fig)
+        save_figure(fig, out, "fig4b.png")
 
         fig, ax = plt.subplots(figsize=(5, 4))
         phis = sorted({p["phi"] for p in clm})
@@ -513,9 +509,7 @@ def main():
         ax.set(xscale="log", xlabel="sigma / sigma*", ylabel="f (frictional contacts)", ylim=(-0.02, 1.02),
                title="Fig. 4c: frictional fraction in the CLM")
         ax.legend(fontsize=6)
-        fig.tight_layout()
-        fig.savefig(os.path.join(out, "fig4c.png"), dpi=150)
-        plt.close(fig)
+        save_figure(fig, out, "fig4c.png")
         results["clm"]["rows"] = [{"phi": p["phi"], "critical_load": p["critical_load"], "sigma": p["sigma"],
                                    "sigma_over_sigma_star": p["ratio"], "f": p["f"], "f_err": p["f_err"]}
                                   for p in sorted(clm, key=lambda p: (p["phi"], p["ratio"]))]
