@@ -3,7 +3,7 @@
 far eta_s, Z, Z without rattlers, <theta>, <theta^2> and the Eq. 3 fit of P(theta) still move
 with the contact stiffness, and with the other knobs near-jamming numbers depend on.
 
-  bench/accuracy/hard_sphere_limit.py run [--part stiffness,knobs,presets] [--jobs 2] [--workdir DIR]
+  bench/accuracy/hard_sphere_limit.py run [--part stiffness,step,damped,knobs,presets] [--jobs 2] [--workdir DIR]
   bench/accuracy/hard_sphere_limit.py export [--workdir DIR]       # the complete points -> data/
   bench/accuracy/hard_sphere_limit.py analyse                        # data/ -> results/hard-sphere.*
 
@@ -20,13 +20,11 @@ warm-up, 6 averaged), with a fixed k_n:
              (0.63, 0.575 and 0.55), a second near one for mu <= 0.5 (0.64, 0.58) and one mid
              (0.58, 0.54, 0.50), k_n = 1e5 ... 1e8 (the observers of the time: BASE_FIRST).
   step       at the three nearest points, k_n = 1e8: the step t_c/25 (safety 2) against t_c/10.
-  damped     the three nearest points and mu = 10, phi 0.50 again with a critical dashpot on every
-             pair (`restitution: 0`), k_n = 1e6 ... 1e8, and 1e9 at the nearest three, with
-             today's observers (Z within h_min, P(theta) normalised by the run and over the pairs
-             within h_min).
-  knobs      at mu = 1e-4, phi 0.63 and mu = 0.5, phi 0.575, k_n = 1e8 with the dashpot: gap_min
-             3e-3 and 3e-2 (against 1e-2), lubrication `normal` (against `full`), St 0.01
-             (against 0.04).
+  damped     mu = 1e-4, phi 0.63 with a critical dashpot on every pair (`restitution: 0`),
+             k_n = 1e6 and 1e7, with today's observers (Z within h_min, P(theta) normalised by
+             the run and over the pairs within h_min).
+  knobs      at mu = 1e-4, phi 0.63 and mu = 0.5, phi 0.575, k_n = 1e7: gap_min 3e-3 and 3e-2
+             (against 1e-2), lubrication `normal` (against `full`), St 0.01 (against 0.04).
   presets    `fast`, `balanced` and `accurate` at the three nearest points (their errors near
              jamming against the extrapolated limit).
 The limit k_n -> infinity of each quantity is fitted as Q(delta) = Q_inf + A delta^p over the
@@ -104,24 +102,27 @@ PARTS = {
         {"forces.contact.friction": [mu], "volume_fraction": [phi], "forces.contact.stiffness": [1.0e8],
          "integrator.safety": [2.0]} for mu, phi in NEAREST
     ],
-    # The same ladder with a critical dashpot on every pair (restitution 0), which keeps the
-    # contacts as overdamped at every k_n as the lubrication alone keeps them at k_n <= 1e6 (the
-    # hard-sphere limit of an inelastic suspension), up to 1e9 at the nearest points.
+    # A critical dashpot on every pair (restitution 0), which keeps the contacts as overdamped at
+    # every k_n as the lubrication alone keeps them at k_n <= 1e6: whether the bounce of stiff
+    # undamped contacts matters. Run at 1e6 and 1e7 (thicket e95b08f, whose step rule took the
+    # dashpot and the lubrication one by one: the 1e6 run chattered, docs/physics.md "Time step").
     "damped": [
-        {"forces.contact.friction": [mu], "volume_fraction": [phi], "forces.contact.restitution": [0.0],
-         "forces.contact.stiffness": [1.0e6, 1.0e7, 1.0e8]} for mu, phi in NEAREST + [(10.0, 0.50)]
-    ] + [
-        {"forces.contact.friction": [mu], "volume_fraction": [phi], "forces.contact.restitution": [0.0],
-         "forces.contact.stiffness": [1.0e9]} for mu, phi in NEAREST
+        {"forces.contact.friction": [1.0e-4], "volume_fraction": [0.63], "forces.contact.restitution": [0.0],
+         "forces.contact.stiffness": [1.0e6, 1.0e7]},
     ],
-    # The model's other knobs at k_n = 1e8 with the dashpot: gap_min, the lubrication model and
-    # the Stokes number.
+    # The model's other knobs at k_n = 1e7 (against the stiffness part's run there): gap_min, the
+    # lubrication model and the Stokes number.
     "knobs": [
-        {"forces.contact.friction": [mu], "volume_fraction": [phi], "forces.contact.stiffness": [1.0e8],
-         "forces.contact.restitution": [0.0], **knob}
+        {"forces.contact.friction": [mu], "volume_fraction": [phi], "forces.contact.stiffness": [1.0e7], **knob}
         for mu, phi in NEAREST[:2]
         for knob in ({"forces.lubrication.gap_min": [3.0e-3, 3.0e-2]}, {"forces.lubrication.model": ["normal"]},
                      {"particles.density": [0.01]})
+    ],
+    # The presets as a user gets them (stiffness auto at their target overlaps, no dashpot) at the
+    # nearest points, against the limit of the stiffness part.
+    "presets": [
+        {"forces.contact.friction": [mu], "volume_fraction": [phi], "accuracy": ["fast", "balanced", "accurate"]}
+        for mu, phi in NEAREST
     ],
 }
 # The paper's error bars, as far as it gives them or its goals imply them (issue: phi_J +- 0.005
@@ -185,9 +186,12 @@ def read_data():
             p["stiffness"] = float(s.get("forces.contact.stiffness", p["stiffness"]))
             p["Z_without_rattlers"], p["Z_without_rattlers_err"] = paper_figures.summary_figure(
                 summary, "coordination.Z_without_rattlers")
+            # Absent from the stiffness part's summaries (it was run before the observer had it): nan.
+            p["Z_within_gap_min"], p["Z_within_gap_min_err"] = paper_figures.summary_figure(
+                summary, "coordination.Z_within_gap_min")
             p["theta_second_moment"], p["theta_second_moment_err"] = paper_figures.summary_figure(
                 summary, "force_distribution.theta_second_moment")
-            p["cpu_seconds"] = float(summary["run"]["wall_seconds"])
+            p["wall_seconds"] = float(summary["run"]["wall_seconds"])
             # <theta> of the mean histogram (linear bins) by the midpoint rule, over the in-range
             # contacts: 1 per snapshot by definition over all contacts, so what it measures is
             # how much of P(theta) lies beyond theta_max or below 0 and the bin width.
@@ -258,15 +262,50 @@ def joint_limit_fit(series):
     return result, float(best.x[-1])
 
 
-def within_overlap(fit, p, quantity):
-    """The largest mean overlap at which the fitted Q is within the quantity's tolerance of Q_inf."""
-    q_inf, _, a = fit
+def tolerance_of(quantity, value):
     kind, tolerance = TOLERANCES[quantity]
-    allowed = {"relative": tolerance * abs(q_inf), "absolute": tolerance,
-               "factor": abs(q_inf) * (tolerance - 1.0)}[kind]
-    if a == 0:
-        return math.inf
-    return 1e-4 * (allowed / abs(a)) ** (1.0 / p)
+    return {"relative": tolerance * abs(value), "absolute": tolerance, "factor": abs(value) * (tolerance - 1.0)}[kind]
+
+
+def limit_from_stiffest(series, p):
+    """The limit k_n -> inf from the two stiffest runs of one (mu, phi): the stiffest value plus
+    the tail the last change implies if Q = Q_inf + A delta^p continues, i.e. Q_last + D g with
+    D = Q_last - Q_prev and g = r^p / (1 - r^p), r the ratio of their overlaps. Its error holds the
+    statistical one and the whole tail (the power law is an assumption). The joint fit's own Q_inf
+    is not used: over four stiffnesses of which the softest are far from the limit it extrapolates
+    a non-monotonic or noisy series to absurd values. A change within twice its standard error is
+    taken as noise (no tail).
+    -> (limit, error, tail) or None when fewer than two runs."""
+    if len(series) < 2 or not p == p:
+        return None
+    ordered = sorted(series, key=lambda row: -row[0])  # largest overlap (softest) first
+    (d_prev, q_prev, e_prev), (d_last, q_last, e_last) = ordered[-2], ordered[-1]
+    change = q_last - q_prev
+    if abs(change) <= 2.0 * math.hypot(e_last, e_prev):
+        # A change within twice its standard error is no evidence of a trend: the stiffest value,
+        # with the change as a bound on what is left.
+        return q_last, math.hypot(e_last, change), 0.0
+    r = d_last / d_prev
+    g = r ** p / (1.0 - r ** p) if 0 < r < 1 else 0.0
+    tail = change * g
+    statistical = math.hypot(e_last * (1 + g), e_prev * g)
+    return q_last + tail, math.hypot(statistical, tail), tail
+
+
+def within_overlap(series, limit, quantity):
+    """The largest measured mean overlap from which every stiffer run is within the quantity's
+    tolerance of the limit (point values), and the limit's own error is within it too; None when
+    not even the stiffest run is (the limit is not reached at the stiffest k_n measured)."""
+    value, error, _ = limit
+    allowed = tolerance_of(quantity, value)
+    if error > allowed:
+        return None
+    best = None
+    for delta, q, _ in sorted(series, key=lambda row: row[0]):  # stiffest first
+        if abs(q - value) > allowed:
+            break
+        best = delta
+    return best
 
 
 def analyse(args):
@@ -278,56 +317,61 @@ def analyse(args):
         raise SystemExit(f"hard_sphere_limit: no data in {DATA} (run, then export)")
     for p in rows:
         p.update({k: v for k, v in eq3_fit(p).items()})
-    quantities = ["eta_s", "Z", "Z_without_rattlers", "theta_mean", "theta_second_moment", "a", "b", "c", "beta"]
+    quantities = ["eta_s", "Z", "Z_without_rattlers", "Z_within_gap_min", "theta_mean", "theta_second_moment",
+                  "a", "b", "c", "beta"]
+    with_errors = ("eta_s", "Z", "Z_without_rattlers", "Z_within_gap_min", "theta_mean", "theta_second_moment")
     groups = {}
     for p in rows:
         if p["part"] in ("stiffness", "damped"):
             groups.setdefault((p["part"], p["mu"], p["phi"]), []).append(p)
     report = {"groups": [], "knobs": []}
     lines = ["# The hard-sphere limit near jamming (bench/accuracy/hard_sphere_limit.py)", "",
-             f"{len(rows)} runs of 500 spheres (configs/paper-small before the hard-sphere limit, fixed k_n), "
-             "averaged over strain 1-7. Per (mu, phi): each quantity against k_n with the mean overlap delta "
-             "(of d_s) it gave; the limit Q_inf of Q = Q_inf + A delta^p fitted over the k_n; and the mean "
-             "overlap below which Q is within the paper's error bar of Q_inf (eta_s 5%, Z 0.05, <theta>, "
-             "<theta^2> 3%, a, b, beta 10%, c 2x).", ""]
+             f"{len(rows)} runs of 500 spheres (configs/paper-small's scene with a fixed k_n), averaged over "
+             "strain 1-7. Per (mu, phi): each quantity against k_n with the mean overlap delta (of d_s) it "
+             "gave; the limit k_n -> inf as the stiffest run plus the tail its last change implies if "
+             "Q = Q_inf + A delta^p goes on (p fitted jointly over every (mu, phi) of the quantity), with an "
+             "error holding that whole tail; and the mean overlap from which every stiffer run is within the "
+             "paper's error bar of the limit (eta_s 5%, Z 0.05, <theta>, <theta^2> 3%, a, b, beta 10%, c 2x; "
+             "'not reached' when the limit's own error is larger). Z_within_gap_min: pairs closer than "
+             "h_min (touching or in the regularised gap), measured in the damped part only. a, b, c, beta: "
+             "Eq. 3 fitted to P(theta) weighted by the standard error per bin.", ""]
     def series_of(q, points):
         values = []
         for p in points:
             v = p[q]
             value, err = (v if isinstance(v, tuple) else (v, p.get(q + "_err", math.nan)))
-            if value == value and not (q == "Z_without_rattlers" and value == 0.0):
+            if value == value and not (q == "Z_without_rattlers" and value == 0.0):  # 0: nothing left
                 values.append((p["mean_overlap"], value, err if err == err else 0.0))
         return values
 
-    limits, exponents = {}, {}
+    exponents = {}
     for q in quantities:
-        fits, exponent = joint_limit_fit({g: series_of(q, points) for g, points in groups.items()})
-        limits[q], exponents[q] = fits, exponent
+        _, exponents[q] = joint_limit_fit({g: series_of(q, points) for g, points in groups.items()})
     lines += ["The exponent p of each quantity, fitted jointly over every (mu, phi): " +
               ", ".join(f"{q} {exponents[q]:.2f}" for q in quantities) + ".", ""]
     for (part, mu, phi), points in sorted(groups.items()):
         points.sort(key=lambda p: p["stiffness"])
         contacts = "without a dashpot" if part == "stiffness" else "with a critical dashpot (restitution 0)"
         lines += [f"## mu = {mu:g}, phi = {phi:g}, {contacts}", "",
-                  "| k_n | mean / max overlap | " + " | ".join(quantities) + " | CPU s |",
+                  "| k_n | mean / max overlap | " + " | ".join(quantities) + " | wall s |",
                   "|---" * (len(quantities) + 3) + "|"]
         for p in points:
-            cells = [paper_figures.fmt((p[q], p.get(q + "_err", math.nan)), 4) if q in ("eta_s", "Z", "Z_without_rattlers",
-                                                                                       "theta_mean", "theta_second_moment")
+            cells = [paper_figures.fmt((p[q], p.get(q + "_err", math.nan)), 4) if q in with_errors
                      else paper_figures.fmt(p[q], 3) for q in quantities]
             lines.append(f"| {p['stiffness']:.0e} | {p['mean_overlap']:.2g} / {p['max_overlap']:.2g} | " +
-                         " | ".join(cells) + f" | {p['cpu_seconds']:.0f} |")
-        group = {"part": part, "mu": mu, "phi": phi, "runs": [{k: p[k] for k in ["stiffness", "mean_overlap", "max_overlap", "cpu_seconds"]
+                         " | ".join(cells) + f" | {p['wall_seconds']:.0f} |")
+        group = {"part": part, "mu": mu, "phi": phi, "runs": [{k: p[k] for k in ["stiffness", "mean_overlap", "max_overlap", "wall_seconds"]
                                                  + quantities} for p in points], "limits": {}}
         limit_cells, within_cells = [], []
         for q in quantities:
-            fit = limits[q].get((part, mu, phi))
-            if fit:
-                overlap = within_overlap(fit, exponents[q], q)
-                group["limits"][q] = {"limit": fit[0], "limit_err": fit[1], "A": fit[2], "p": exponents[q],
+            series = series_of(q, points)
+            limit = limit_from_stiffest(series, exponents[q])
+            if limit:
+                overlap = within_overlap(series, limit, q)
+                group["limits"][q] = {"limit": limit[0], "limit_err": limit[1], "tail": limit[2], "p": exponents[q],
                                       "within_tolerance_below_overlap": overlap}
-                limit_cells.append(paper_figures.fmt((fit[0], fit[1]), 4))
-                within_cells.append(f"{overlap:.1g}" if overlap < 1 else "all")
+                limit_cells.append(paper_figures.fmt((limit[0], limit[1]), 4))
+                within_cells.append("not reached" if overlap is None else f"{overlap:.1g}")
             else:
                 limit_cells.append("-")
                 within_cells.append("-")
@@ -343,8 +387,8 @@ def analyse(args):
             ax.errorbar(x, y, yerr=e, fmt="o")
             if q in group["limits"]:
                 limit = group["limits"][q]
-                xs = np.logspace(math.log10(min(x)) - 1, math.log10(max(x)), 100)
-                ax.plot(xs, limit["limit"] + limit["A"] * (xs / 1e-4) ** limit["p"], "-", lw=1)
+                ax.axhspan(limit["limit"] - limit["limit_err"], limit["limit"] + limit["limit_err"], color="grey",
+                           alpha=0.25, lw=0, label="limit k_n -> inf")
                 ax.axhline(limit["limit"], ls=":", color="grey")
             ax.set(xscale="log", xlabel="mean overlap / d_s", ylabel=q)
         fig.suptitle(f"mu = {mu:g}, phi = {phi:g}, {contacts}: against the contact stiffness")
@@ -352,23 +396,72 @@ def analyse(args):
         fig.savefig(os.path.join(RESULTS, f"hard-sphere-{part}-mu{mu:g}-phi{phi:g}.png"), dpi=120)
         plt.close(fig)
     report["exponents"] = exponents
+    steps = [p for p in rows if p["part"] == "step"]
+    if steps:
+        lines += ["## The step at k_n = 1e8: t_c/25 (safety 2) against t_c/10 (safety 5)", "",
+                  "| mu | phi | safety | eta_s | Z | <theta^2> | beta | wall s |", "|---" * 8 + "|"]
+        reference = {(p["mu"], p["phi"]): p for p in rows if p["part"] == "stiffness" and p["stiffness"] == 1e8}
+        report["step"] = []
+        for p in sorted(steps, key=lambda p: p["mu"]):
+            for safety, q in [(5, reference.get((p["mu"], p["phi"]))), (2, p)]:
+                if q is None:
+                    continue
+                lines.append(f"| {q['mu']:g} | {q['phi']:g} | {safety} | {paper_figures.fmt((q['eta_s'], q['eta_s_err']))} | "
+                             f"{paper_figures.fmt((q['Z'], q['Z_err']), 4)} | "
+                             f"{paper_figures.fmt((q['theta_second_moment'], q['theta_second_moment_err']), 4)} | "
+                             f"{paper_figures.fmt(q['beta'])} | {q['wall_seconds']:.0f} |")
+                report["step"].append({"mu": q["mu"], "phi": q["phi"], "safety": safety, "eta_s": (q["eta_s"], q["eta_s_err"]),
+                                       "Z": (q["Z"], q["Z_err"]), "wall_seconds": q["wall_seconds"]})
+        lines.append("")
     knobs = [p for p in rows if p["part"] == "knobs"]
     if knobs:
-        lines += ["## Other knobs at k_n = 1e8", "", "| mu | phi | knob | eta_s | Z | <theta^2> | b | c | beta | CPU s |",
+        lines += ["## Other knobs at k_n = 1e7", "", "| mu | phi | knob | eta_s | Z | <theta^2> | b | c | beta | wall s |",
                   "|---|---|---|---|---|---|---|---|---|---|"]
-        reference = {(p["mu"], p["phi"]): p for p in rows if p["part"] == "damped" and p["stiffness"] == 1e8}
+        reference = {(p["mu"], p["phi"]): p for p in rows if p["part"] == "stiffness" and p["stiffness"] == 1e7}
         for p in sorted(knobs, key=lambda p: (p["mu"], p["knob"])):
             for label, q in [("reference (gap_min 0.01, full, St 0.04)", reference.get((p["mu"], p["phi"]))),
-                             (p["knob"].replace("restitution 0, ", ""), p)]:
+                             (p["knob"], p)]:
                 if q is None:
                     continue
                 lines.append(f"| {q['mu']:g} | {q['phi']:g} | {label} | {paper_figures.fmt((q['eta_s'], q['eta_s_err']))} | "
                              f"{paper_figures.fmt((q['Z'], q['Z_err']), 4)} | "
                              f"{paper_figures.fmt((q['theta_second_moment'], q['theta_second_moment_err']), 4)} | "
                              f"{paper_figures.fmt(q['b'])} | {paper_figures.fmt(q['c'])} | {paper_figures.fmt(q['beta'])} | "
-                             f"{q['cpu_seconds']:.0f} |")
+                             f"{q['wall_seconds']:.0f} |")
             report["knobs"].append({k: p[k] for k in ["mu", "phi", "knob", "eta_s", "Z", "theta_second_moment", "b", "c",
-                                                      "beta", "cpu_seconds"]})
+                                                      "beta", "wall_seconds"]})
+    presets = [p for p in rows if p["part"] == "presets"]
+    if presets:
+        lines += ["## The presets near jamming, against the limit of the stiffness part", "",
+                  "Each preset as a user gets it (stiffness auto at its target overlap, no dashpot); the error "
+                  "is against the limit above with the combined error of the run and the limit.", "",
+                  "| mu | phi | preset | k_n held | mean overlap | eta_s | error | Z | error | <theta^2> | error | "
+                  "beta | wall s |", "|---" * 13 + "|"]
+        limits = {(g["mu"], g["phi"]): g["limits"] for g in report["groups"] if g["part"] == "stiffness"}
+        order = {"fast": 0, "balanced": 1, "accurate": 2}
+        report["presets"] = []
+        for p in sorted(presets, key=lambda p: (p["mu"], order.get(p["entry"]["set"].get("accuracy"), 9))):
+            name = p["entry"]["set"].get("accuracy")
+            limit = limits.get((p["mu"], p["phi"]), {})
+            cells, record = [], {"mu": p["mu"], "phi": p["phi"], "preset": name, "stiffness": p["stiffness"],
+                                 "wall_seconds": p["wall_seconds"]}
+            for q in ("eta_s", "Z", "theta_second_moment"):
+                value, err = p[q], p.get(q + "_err", math.nan)
+                cells.append(paper_figures.fmt((value, err), 4))
+                if q in limit:
+                    difference = value - limit[q]["limit"]
+                    combined = math.hypot(err, limit[q]["limit_err"])
+                    relative = q != "Z"
+                    scale = abs(limit[q]["limit"]) / 100.0 if relative else 1.0
+                    cells.append(f"{difference / scale:+.3g} ± {combined / scale:.2g}{'%' if relative else ''}")
+                    record[q + "_error"] = (difference, combined)
+                else:
+                    cells.append("-")
+                record[q] = (value, err)
+            lines.append(f"| {p['mu']:g} | {p['phi']:g} | {name} | {p['stiffness']:.3g} | {p['mean_overlap']:.2g} | " +
+                         " | ".join(cells) + f" | {paper_figures.fmt(p['beta'])} | {p['wall_seconds']:.0f} |")
+            report["presets"].append(record)
+        lines.append("")
     os.makedirs(RESULTS, exist_ok=True)
     with open(os.path.join(RESULTS, "hard-sphere.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
@@ -381,7 +474,7 @@ def analyse(args):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("command", choices=["run", "export", "analyse"])
-    parser.add_argument("--part", default="stiffness,step,damped,knobs")
+    parser.add_argument("--part", default="stiffness,step,damped,knobs,presets")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--workdir")
     parser.add_argument("--thicket", default=shutil.which("thicket") or os.path.join(ROOT, "build/release/bin/thicket"))

@@ -23,10 +23,9 @@ forces:
     friction: 0.5
     stiffness: auto
     auto_stiffness: {overlap: 1.0e-4, initial: 1.0e6, smallest: 1.0e5, largest: 3.0e8}
-    # Every pair critically damped whatever k_n (docs/physics.md, "restitution"): the
-    # lubrication in overlap is a fixed dashpot, which overdamps the contacts at k_n <= 1e6 but
-    # lets them bounce at 1e7 and above; collisions in a viscous liquid at St << 10 do not.
-    restitution: 0.0
+    # The paper's contact is the Hookean spring alone; the lubrication acting in overlap is its
+    # only dashpot (docs/physics.md, "restitution": a critical dashpot on every pair changed
+    # nothing beyond the errors at mu = 1e-4, phi 0.63, k_n = 1e7).
   lubrication: {gap_min: 1.0e-2}
   drag: {}
 integrator: {timestep: auto}

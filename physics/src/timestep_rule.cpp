@@ -42,9 +42,24 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
     if (inputs.species.empty()) throw std::invalid_argument("model_timescales: lubrication needs the species");
     std::optional<double> shortest;
     std::string pair_name;
+    // A pair in overlap feels the lubrication at h_min and the contact dashpot at once: the two
+    // damping rates add, and the step must resolve their sum. Taking each on its own let the
+    // step reach 0.5/(rate) of both, about one velocity e-folding per step together, where a
+    // critically damped dense suspension at k_n ~ 1e6 chattered (<theta^2> 58 against 1.6,
+    // Z 4.2 against 5.3; docs/speed-accuracy.md, "The hard-sphere limit").
+    const bool dashpot = inputs.contact_stiffness && (inputs.contact_damping > 0.0 || inputs.contact_damping_ratio > 0.0);
     for (std::size_t k = 0; k < inputs.species.size(); ++k) {
       for (std::size_t l = k; l < inputs.species.size(); ++l) {
-        const double tau = viscous_time(inputs.species[k], inputs.species[l], *inputs.lubrication);
+        double tau = viscous_time(inputs.species[k], inputs.species[l], *inputs.lubrication);
+        if (dashpot) {
+          const SphereSpecies& first = inputs.species[k];
+          const SphereSpecies& second = inputs.species[l];
+          const double reduced_mass = first.mass * second.mass / (first.mass + second.mass);
+          const double gamma = inputs.contact_damping_ratio > 0.0
+                                   ? 2.0 * inputs.contact_damping_ratio * std::sqrt(reduced_mass * *inputs.contact_stiffness)
+                                   : inputs.contact_damping;
+          tau = 1.0 / (1.0 / tau + gamma / reduced_mass);
+        }
         if (!shortest || tau < *shortest) {
           shortest = tau;
           std::ostringstream pair;
@@ -56,7 +71,8 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
     scales.push_back({"lubrication_time",
                       std::string("viscous time tau_v = m_eff/(") +
                           (inputs.lubrication->log_squeeze ? "squeeze + log squeeze" : "squeeze") +
-                          " resistance at h_min) of the pair " + pair_name,
+                          " resistance at h_min" + (dashpot ? " + contact dashpot gamma_n" : "") + ") of the pair " +
+                          pair_name,
                       *shortest, 0.1, 0.5});
   }
   if (scales.empty()) {

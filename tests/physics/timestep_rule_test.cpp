@@ -6,6 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -111,6 +112,54 @@ TEST(TimestepRule, AutoTakesTenthOfTheViscousTimeWhenItIsTheSmallestAndAFixedSte
   ASSERT_TRUE(automatic.stable_limit.has_value());
   EXPECT_NEAR(*automatic.stable_limit, 0.5 * small_small, 1e-15);
   EXPECT_EQ(automatic.stable_limit_scale, lubrication->name);
+}
+
+TEST(TimestepRule, WithAContactDashpotThePairsViscousTimeHoldsTheSumOfBothDampingRates) {
+  // In overlap a pair feels the lubrication at h_min and the dashpot together: the viscous time
+  // is m_eff/(R(h_min) + gamma_n), per pair (gamma_n = 2 zeta sqrt(m_eff k_n) with a ratio), so
+  // the step resolves the sum. Here (d = 1 and 1.4, rho 0.04, gap_min 1e-2, k_n = 1e6,
+  // critical) the dashpot's rate is comparable with the lubrication's: the step must shrink
+  // by about half against the lubrication alone.
+  const double rho = 0.04;
+  const auto mass_of = [&](double a) { return rho * 4.0 / 3.0 * std::numbers::pi * a * a * a; };
+  TimescaleInputs inputs;
+  inputs.smallest_mass = mass_of(0.5);
+  inputs.smallest_diameter = 1.0;
+  inputs.contact_stiffness = 1e6;
+  inputs.lubrication = LubricationTimescaleInputs{1.0, 1e-2, true};
+  inputs.species = {{0.5, mass_of(0.5)}, {0.7, mass_of(0.7)}};
+  inputs.shear_rate = 1.0;
+  const auto lubrication_time = [](const std::vector<Timescale>& scales) {
+    const auto found = std::find_if(scales.begin(), scales.end(),
+                                    [](const Timescale& scale) { return scale.key == "lubrication_time"; });
+    EXPECT_NE(found, scales.end());
+    return found == scales.end() ? Timescale{} : *found;
+  };
+  const double undamped = lubrication_time(model_timescales(inputs)).value;
+  EXPECT_EQ(undamped, viscous_time(inputs.species[0], inputs.species[0], *inputs.lubrication));
+
+  inputs.contact_damping_ratio = 1.0;
+  double expected = 1e300;
+  for (const auto& [first, second] : {std::pair{inputs.species[0], inputs.species[0]},
+                                      std::pair{inputs.species[0], inputs.species[1]},
+                                      std::pair{inputs.species[1], inputs.species[1]}}) {
+    const double reduced = first.mass * second.mass / (first.mass + second.mass);
+    const double gamma = 2.0 * std::sqrt(reduced * 1e6);
+    const double resistance = reduced / viscous_time(first, second, *inputs.lubrication);
+    expected = std::min(expected, reduced / (resistance + gamma));
+  }
+  const Timescale damped = lubrication_time(model_timescales(inputs));
+  EXPECT_NEAR(damped.value, expected, 1e-12 * expected);
+  EXPECT_LT(damped.value, 0.6 * undamped);
+  EXPECT_GT(damped.value, 0.4 * undamped);
+  EXPECT_NE(damped.name.find("contact dashpot"), std::string::npos) << damped.name;
+
+  // A fixed coefficient adds the same way.
+  inputs.contact_damping_ratio = 0.0;
+  inputs.contact_damping = 3.0;
+  const double small = viscous_time(inputs.species[0], inputs.species[0], *inputs.lubrication);
+  const double reduced = 0.5 * mass_of(0.5);
+  EXPECT_NEAR(lubrication_time(model_timescales(inputs)).value, reduced / (reduced / small + 3.0), 1e-15);
 }
 
 TEST(TimestepRule, LubricationWithoutTheSpeciesIsAProgrammingError) {

@@ -113,7 +113,7 @@ def rate_independence(thicket, workdir):
 
 # Compression under shear (docs/physics.md, "Reaching jamming") against the same volume
 # fraction packed directly: frictionless (mu = 1e-4), 500 spheres, phi = 0.62 (0.02-0.03 below
-# jamming), k_n = 1e7 (mean overlap ~2e-4 d_s there, docs/speed-accuracy.md). The compressed
+# jamming), k_n = 1e7 (mean overlap 7.7e-5 d_s there, max 4e-4). The compressed
 # run starts from a packing at 0.57 and reaches 0.62 at strain 1 (0.05 per strain); both
 # average over strain 2 to 8 (6 strain units, the reduced reproduction's averaging).
 NEAR_JAMMING = """\

@@ -51,8 +51,9 @@ struct TimescaleInputs {
 //   dashpot time m_eff/gamma_n (if gamma_n > 0):       auto 0.1 of it, limit 2x (critical damping)
 //     (with a damping ratio zeta, gamma_n = 2 zeta sqrt(m_eff k_n): m_eff/gamma_n = sqrt(m_eff/k_n)/(2 zeta))
 //   drag time tau_drag = m_s/(3 pi eta_f d_s):         auto 0.1 of it, limit 2x
-//   viscous time tau_v (with lubrication), the smallest viscous_time over the species pairs:
-//                                                       auto 0.1 of it, limit 0.5x (at dt = tau_v
+//   viscous time tau_v (with lubrication), the smallest viscous_time over the species pairs,
+//     with a contact dashpot m_eff/(resistance at h_min + gamma_n of the pair), the two acting
+//     together on a pair in overlap:                   auto 0.1 of it, limit 0.5x (at dt = tau_v
 //     the speed-accuracy study's dense runs were stable but eta_s, Z and P(theta) were off by
 //     20-90%; at 0.5 tau_v they agreed with 0.1 tau_v: docs/speed-accuracy.md)
 // With none of these (no forces) the flow time 1/gdot (or 1) with auto 1e-3 and no limit.
