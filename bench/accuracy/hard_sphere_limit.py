@@ -5,7 +5,7 @@ with the contact stiffness, and with the other knobs near-jamming numbers depend
 
   bench/accuracy/hard_sphere_limit.py run [--part stiffness,step,damped,knobs,presets] [--jobs 2] [--workdir DIR]
   bench/accuracy/hard_sphere_limit.py export [--workdir DIR]       # the complete points -> data/
-  bench/accuracy/hard_sphere_limit.py analyse                        # data/ -> results/hard-sphere.*
+  bench/accuracy/hard_sphere_limit.py analyse [--output DIR]         # data/ -> results/hard-sphere/*
 
 `run` writes one `thicket sweep` file per part into the work folder (default
 bench/accuracy/hard-sphere-work/, not committed) and runs it: resumable, a second call runs only
@@ -312,6 +312,8 @@ def analyse(args):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    output = os.path.abspath(args.output or RESULTS)
+    os.makedirs(output, exist_ok=True)
     rows = read_data()
     if not rows:
         raise SystemExit(f"hard_sphere_limit: no data in {DATA} (run, then export)")
@@ -365,7 +367,8 @@ def analyse(args):
         limit_cells, within_cells = [], []
         for q in quantities:
             series = series_of(q, points)
-            limit = limit_from_stiffest(series, exponents[q])
+            # The damped part is a comparison at two stiffnesses, not a ladder.
+            limit = limit_from_stiffest(series, exponents[q]) if part == "stiffness" else None
             if limit:
                 overlap = within_overlap(series, limit, q)
                 group["limits"][q] = {"limit": limit[0], "limit_err": limit[1], "tail": limit[2], "p": exponents[q],
@@ -375,8 +378,16 @@ def analyse(args):
             else:
                 limit_cells.append("-")
                 within_cells.append("-")
-        lines.append("| limit k_n -> inf | | " + " | ".join(limit_cells) + " | |")
-        lines.append("| within the paper's error bar below a mean overlap of | | " + " | ".join(within_cells) + " | |")
+        if part == "stiffness":
+            lines.append("| limit k_n -> inf | | " + " | ".join(limit_cells) + " | |")
+            lines.append("| within the paper's error bar below a mean overlap of | | " + " | ".join(within_cells) + " | |")
+        else:
+            lines += ["", "Run by thicket e95b08f, whose step rule took the dashpot and the lubrication one by one: "
+                      "at k_n = 1e6 the step (2.1e-5) let the pairs in overlap chatter (<theta^2> 57, Z 4.2). "
+                      "With their damping rates summed (docs/physics.md, \"Time step\") the same scene gives "
+                      "<theta^2> 1.59 and Z 5.31 over strain 1-2 (the work folder's base.yaml, `--set` friction 1e-4, "
+                      "volume_fraction 0.63, restitution 0, stiffness 1e6, run.strain 2), as at a 2.5x smaller "
+                      "step (safety 2: 1.62, 5.28)."]
         lines.append("")
         report["groups"].append(group)
         fig, axes = plt.subplots(1, 3, figsize=(11, 3.3))
@@ -393,7 +404,7 @@ def analyse(args):
             ax.set(xscale="log", xlabel="mean overlap / d_s", ylabel=q)
         fig.suptitle(f"mu = {mu:g}, phi = {phi:g}, {contacts}: against the contact stiffness")
         fig.tight_layout()
-        fig.savefig(os.path.join(RESULTS, f"hard-sphere-{part}-mu{mu:g}-phi{phi:g}.png"), dpi=120)
+        fig.savefig(os.path.join(output, f"hard-sphere-{part}-mu{mu:g}-phi{phi:g}.png"), dpi=120)
         plt.close(fig)
     report["exponents"] = exponents
     steps = [p for p in rows if p["part"] == "step"]
@@ -462,12 +473,11 @@ def analyse(args):
                          " | ".join(cells) + f" | {paper_figures.fmt(p['beta'])} | {p['wall_seconds']:.0f} |")
             report["presets"].append(record)
         lines.append("")
-    os.makedirs(RESULTS, exist_ok=True)
-    with open(os.path.join(RESULTS, "hard-sphere.md"), "w") as f:
+    with open(os.path.join(output, "hard-sphere.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
-    with open(os.path.join(RESULTS, "hard-sphere.json"), "w") as f:
+    with open(os.path.join(output, "hard-sphere.json"), "w") as f:
         json.dump(report, f, indent=1, default=float)
-    print(os.path.join(RESULTS, "hard-sphere.md"))
+    print(os.path.join(output, "hard-sphere.md"))
     return 0
 
 
@@ -477,6 +487,8 @@ def main():
     parser.add_argument("--part", default="stiffness,step,damped,knobs,presets")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--workdir")
+    parser.add_argument("--output", help="analyse: where the tables and figures go (default: results/hard-sphere/, "
+                                         "beside the data)")
     parser.add_argument("--thicket", default=shutil.which("thicket") or os.path.join(ROOT, "build/release/bin/thicket"))
     args = parser.parse_args()
     return {"run": run, "export": export, "analyse": analyse}[args.command](args)

@@ -226,10 +226,11 @@ ScenePreset dem_accuracy_preset() {
           {"fast", "squeeze-only lubrication and a mean overlap of 1e-3 d_s: P(theta) within a few %, but eta_s "
                    "several times low",
            values("5", "1e-3", "0.05", "normal")},
-          {"balanced", "a mean overlap of 1e-4 d_s: eta_s within 5% of the hard-sphere limit up to about 0.02 "
-                       "below jamming",
+          {"balanced", "a mean overlap of 1e-4 d_s: eta_s and P(theta) within the paper's error bars of the "
+                       "hard-sphere limit 0.05 or more below jamming; within 0.015 of it eta_s about 20% low",
            values("5", "1e-4", "0.1", "full")},
-          {"accurate", "a mean overlap of 1e-5 d_s and a 2.5x smaller step: the converged reference",
+          {"accurate", "a mean overlap of 1e-5 d_s and a 2.5x smaller step: the stiffest affordable; near "
+                       "jamming not yet the limit (eta_s about 10% low at 0.015 below it)",
            values("2", "1e-5", "0.1", "full")},
       }};
 }

@@ -77,3 +77,13 @@ foreach(case IN ITEMS draws_every_figure_and_tables_of_what_the_points_measured 
                    --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/paper_figures.${case})
   set_tests_properties(cli.paper_figures.${case} PROPERTIES LABELS cli TIMEOUT 300)
 endforeach()
+
+# The committed results of the long studies and sweeps are what their committed data makes
+# (tests/cli/committed_results_tests.py): the tables are redrawn from the data alone and compared.
+foreach(case IN ITEMS hard_sphere_study_tables_are_what_its_data_makes)
+  add_test(NAME cli.committed_results.${case}
+           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/committed_results_tests.py ${case}
+                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/committed_results.${case})
+  set_tests_properties(cli.committed_results.${case} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()

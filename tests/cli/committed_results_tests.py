@@ -1,0 +1,52 @@
+#!/usr/bin/python3
+"""The committed results are what their committed data makes (issue 14, "Results that last").
+
+  committed_results_tests.py CASE --thicket BIN --source DIR --workdir DIR
+
+Long sweeps are not rerun in CI; what they measured is committed as data (each point's summary
+and P(theta) means, and the index), beside the tables and figures drawn from it. These cases
+redraw the tables from the data alone, with the repository's own scripts, and compare them with
+the committed ones byte for byte: a table edited by hand, or data changed without the tables
+(or the scripts' analysis changed without redrawing), fails here.
+"""
+import os
+import subprocess
+
+import case_runner
+
+
+class Context:
+    def __init__(self, thicket, source, workdir):
+        self.thicket = thicket
+        self.source = source
+        self.workdir = workdir
+
+
+def check(condition, message):
+    if not condition:
+        raise AssertionError(message)
+
+
+def same_files(committed_dir, redrawn_dir, names):
+    for name in names:
+        committed = os.path.join(committed_dir, name)
+        check(os.path.isfile(committed), f"{committed} is not committed")
+        with open(committed) as f:
+            a = f.read()
+        with open(os.path.join(redrawn_dir, name)) as f:
+            b = f.read()
+        check(a == b, f"{committed} is not what its committed data makes (redrawn: {os.path.join(redrawn_dir, name)})")
+
+
+def hard_sphere_study_tables_are_what_its_data_makes(ctx):
+    results = os.path.join(ctx.source, "bench", "accuracy", "results", "hard-sphere")
+    check(os.path.isfile(os.path.join(results, "data", "stiffness", "index.yaml")), "no committed data")
+    redrawn = os.path.join(ctx.workdir, "hard-sphere")
+    result = subprocess.run(["/usr/bin/python3", os.path.join(ctx.source, "bench", "accuracy", "hard_sphere_limit.py"),
+                             "analyse", "--output", redrawn], capture_output=True, text=True, timeout=280)
+    check(result.returncode == 0, result.stdout + result.stderr)
+    same_files(results, redrawn, ["hard-sphere.md", "hard-sphere.json"])
+
+
+if __name__ == "__main__":
+    case_runner.main(globals(), Context)
