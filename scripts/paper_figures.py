@@ -120,6 +120,10 @@ def read_point(folder, entry):
         point[name], point[name + "_err"] = summary_figure(summary, path)
     physics = summary.get("physics", {})
     point["stiffness"] = float(physics.get("contact_stiffness", math.nan))
+    # What the point cost: steps are exact and do not depend on the machine's load; the wall
+    # time of a one-thread run does.
+    point["steps"] = int(summary["run"]["steps"])
+    point["wall_seconds"] = float(summary["run"]["wall_seconds"])
     # A state whose overlaps did not fall as the stiffness rule raised k_n is jammed: it has no
     # hard-sphere flow, and it is left out of the fits (and named).
     point["jammed"] = bool(physics.get("contact_stiffness_jammed", 0))
@@ -660,6 +664,7 @@ def main():
     else:
         problems.add("no point with a critical load: Figs. 4b and 4c not drawn")
 
+    results["cost"] = cost_table(series, clm, results["mu"])
     write_tables(out, results)
     print("\n".join(os.path.join(out, n) for n in sorted(os.listdir(out)) if n.endswith((".png", ".md", ".json"))))
     return 2 if problems.items else 0
@@ -685,6 +690,32 @@ def eq3_note(f, at_bound=False):
     if any(e == e and v == v and abs(e) > abs(v) for v, e in f.values()):
         notes.append("a parameter undetermined (error > value)")
     return "; ".join(notes)
+
+
+def cost_table(series, clm, fitted):
+    """Steps and wall time per point, by friction and by distance to that friction's phi_J
+    (Eq. 1): near (< 0.02), mid (0.02-0.06), far (> 0.06); the CLM scan apart."""
+    rows = []
+    for mu, points in series.items():
+        phi_J = fitted.get(f"{mu:g}", {}).get("phi_J", math.nan)
+        for kind, keep in [("near (phi_J - phi < 0.02)", lambda d: d < 0.02),
+                           ("mid (0.02-0.06)", lambda d: 0.02 <= d <= 0.06),
+                           ("far (> 0.06)", lambda d: d > 0.06)]:
+            chosen = [p for p in points if phi_J == phi_J and keep(phi_J - p["phi"])]
+            if chosen:
+                rows.append({"mu": f"{mu:g}", "kind": kind, "points": len(chosen),
+                             "stiffness": [min(p["stiffness"] for p in chosen), max(p["stiffness"] for p in chosen)],
+                             "steps": sum(p["steps"] for p in chosen) / len(chosen),
+                             "wall_seconds": sum(p["wall_seconds"] for p in chosen) / len(chosen)})
+    if clm:
+        rows.append({"mu": "0.5, CLM", "kind": "all", "points": len(clm),
+                     "stiffness": [min(p["stiffness"] for p in clm), max(p["stiffness"] for p in clm)],
+                     "steps": sum(p["steps"] for p in clm) / len(clm),
+                     "wall_seconds": sum(p["wall_seconds"] for p in clm) / len(clm)})
+    everything = [p for points in series.values() for p in points] + clm
+    total = {"points": len(everything), "steps": sum(p["steps"] for p in everything),
+             "wall_seconds": sum(p["wall_seconds"] for p in everything)}
+    return {"rows": rows, "total": total}
 
 
 def write_tables(out, results):
@@ -774,6 +805,17 @@ def write_tables(out, results):
         if key in results["clm"]:
             lines.append(f"| alpha (Eq. 4, {key.split('_')[1]}-mu P(theta)) | {fmt(tuple(results['clm'][key]))} | "
                          f"{PAPER['alpha_clm']} |")
+    cost = results.get("cost")
+    if cost and cost["rows"]:
+        lines += ["", "What the points cost (mean per point; wall time of a one-thread run, which depends on what "
+                  "else the machine ran; steps do not):", "",
+                  "| mu | points by distance to phi_J | points | k_n held | steps | wall s |", "|---|---|---|---|---|---|"]
+        for r in cost["rows"]:
+            lo, hi = r["stiffness"]
+            held = f"{lo:.2g}" if lo == hi else f"{lo:.2g}-{hi:.2g}"
+            lines.append(f"| {r['mu']} | {r['kind']} | {r['points']} | {held} | {r['steps']:.3g} | {r['wall_seconds']:.0f} |")
+        t = cost["total"]
+        lines.append(f"| all | | {t['points']} | | {t['steps']:.3g} in all | {t['wall_seconds']:.0f} in all |")
     with open(os.path.join(out, "measurements.md"), "w") as f:
         f.write("\n".join(lines) + "\n")
     with open(os.path.join(out, "measurements.json"), "w") as f:
