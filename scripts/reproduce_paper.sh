@@ -3,7 +3,7 @@
 # (docs/reproduction.md): installs what is missing, builds the release preset, runs the sweep
 # (resumable: run the same command again after a crash or a kill) and draws the figures.
 #   scripts/reproduce_paper.sh [small|full]    (JOBS=N runs N points at once; default: the cores)
-# small: configs/paper-small (500 spheres, 74 points; docs/reproduction.md has the measured time);
+# small: configs/paper-small (500 spheres, 75 points; docs/reproduction.md has the measured cost);
 # full:  configs/paper (1872 spheres, 159 points; many hours: see docs/reproduction.md).
 # The figures go to configs/paper[-small]/results/figures/, the points as data to results/data/.
 set -euo pipefail
