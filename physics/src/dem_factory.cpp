@@ -262,13 +262,18 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
                         choice.stable_limit_scale + "; use auto, a smaller step, or integrator.allow_unstable: true)",
                     number(*fixed));
   }
-  for (const Timescale& scale : scales) facts.emplace_back(scale.key, number(scale.value) + " (" + scale.name + ")");
-  facts.emplace_back("timestep", number(choice.timestep));
   const bool adaptive = choice.automatic && integrator.boolean("adapt");
   const AdaptiveTimestepSettings adaptive_settings{.ceiling = choice.timestep};
-  facts.emplace_back("timestep_rule",
-                     choice.automatic ? "auto: safety " + number(integrator.real("safety")) + " x " +
-                                            number(choice.limiting_fraction) + " x the " + choice.limiting_scale +
+  // The facts of the step: the time scales, the step, its rule and its limit. With
+  // `stiffness: auto` they are written again at the k_n the rule holds (DemModule::facts).
+  const auto step_facts = [safety = integrator.real("safety"), adaptive, adaptive_settings](
+                              const std::vector<Timescale>& model_scales, const TimestepChoice& chosen) {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const Timescale& scale : model_scales) out.emplace_back(scale.key, number(scale.value) + " (" + scale.name + ")");
+    out.emplace_back("timestep", number(chosen.timestep));
+    out.emplace_back("timestep_rule",
+                     chosen.automatic ? "auto: safety " + number(safety) + " x " + number(chosen.limiting_fraction) +
+                                            " x the " + chosen.limiting_scale +
                                             (adaptive ? "; adapting: halved while a particle moves more than " +
                                                             number(adaptive_settings.target_step_fraction) +
                                                             " of its diameter per step relative to the flow, down "
@@ -277,9 +282,12 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
                                                             " of it"
                                                       : "")
                                       : "fixed");
-  if (choice.stable_limit) {
-    facts.emplace_back("timestep_limit", number(*choice.stable_limit) + " (" + choice.stable_limit_scale + ")");
-  }
+    if (chosen.stable_limit) {
+      out.emplace_back("timestep_limit", number(*chosen.stable_limit) + " (" + chosen.stable_limit_scale + ")");
+    }
+    return out;
+  };
+  for (auto& fact : step_facts(scales, choice)) facts.push_back(std::move(fact));
 
   DemOptions options;
   if (forces.has("contact") && forces.section("contact").is_auto("stiffness")) {
@@ -299,6 +307,12 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
       TimescaleInputs inputs = scales_in;
       inputs.contact_stiffness = stiffness;
       return choose_timestep(model_timescales(inputs), std::nullopt, safety).timestep;
+    };
+    options.step_facts_for_stiffness = [scales_in, safety = integrator.real("safety"), step_facts](double stiffness) {
+      TimescaleInputs inputs = scales_in;
+      inputs.contact_stiffness = stiffness;
+      const std::vector<Timescale> at_stiffness = model_timescales(inputs);
+      return step_facts(at_stiffness, choose_timestep(at_stiffness, std::nullopt, safety));
     };
   }
   Vec3 final_box_size = initial.box_size;

@@ -296,6 +296,18 @@ std::vector<std::pair<std::string, double>> DemModule::figures() const {
 
 std::vector<std::pair<std::string, std::string>> DemModule::facts() const {
   std::vector<std::pair<std::string, std::string>> facts = options_.facts;
+  if (stiffness_rule_ && adjustable_ && options_.step_facts_for_stiffness) {
+    // The step's facts at the k_n the rule holds now (the ones built with the scene are those of
+    // the initial k_n, which the run left behind).
+    for (auto& [key, text] : options_.step_facts_for_stiffness(adjustable_->stiffness())) {
+      const auto same = std::find_if(facts.begin(), facts.end(), [&](const auto& fact) { return fact.first == key; });
+      if (same != facts.end()) {
+        same->second = text;
+      } else {
+        facts.emplace_back(key, text);
+      }
+    }
+  }
   std::ostringstream fraction;
   fraction << volume_fraction();
   facts.emplace_back("volume_fraction", fraction.str());

@@ -48,5 +48,20 @@ def hard_sphere_study_tables_are_what_its_data_makes(ctx):
     same_files(results, redrawn, ["hard-sphere.md", "hard-sphere.json"])
 
 
+def reproduction_tables_are_what_its_data_makes(ctx):
+    """docs/reproduction/hard-sphere/ (the reduced reproduction in the hard-sphere limit) from
+    docs/reproduction/data/paper-small/ (its points' summaries and P(theta) means), with the fits
+    made by this build's `thicket fit`."""
+    data = os.path.join(ctx.source, "docs", "reproduction", "data", "paper-small", "index.yaml")
+    check(os.path.isfile(data), f"{data} is not committed")
+    redrawn = os.path.join(ctx.workdir, "reproduction")
+    result = subprocess.run(["/usr/bin/python3", os.path.join(ctx.source, "scripts", "paper_figures.py"), data,
+                             "-o", redrawn, "--thicket", ctx.thicket], capture_output=True, text=True, timeout=280)
+    # Exit 2: a fit could not be made (named in the tables); the tables are written all the same.
+    check(result.returncode in (0, 2), result.stdout + result.stderr)
+    same_files(os.path.join(ctx.source, "docs", "reproduction", "hard-sphere"), redrawn,
+               ["table1.md", "measurements.md", "measurements.json"])
+
+
 if __name__ == "__main__":
     case_runner.main(globals(), Context)

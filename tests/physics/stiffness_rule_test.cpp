@@ -248,6 +248,11 @@ TEST(StiffnessRuleInAModule, KnSettlesBeforeUntilTheStepFollowsItAndTheOverlapMe
   options.stiffness_rule = rule;
   options.timestep_for_stiffness = contact_step;
   options.timestep = contact_step(rule.initial_stiffness);
+  // The step's facts at a k_n, as the scene factory writes them (here only the step itself).
+  options.step_facts_for_stiffness = [contact_step](double k) {
+    return std::vector<std::pair<std::string, std::string>>{{"timestep", std::to_string(contact_step(k))}};
+  };
+  options.facts = {{"timestep", "the initial step"}};
   std::vector<std::unique_ptr<ForceTerm>> terms = testing::contact_only({.stiffness = 30.0, .damping = 1.0});
   terms.push_back(std::make_unique<StokesDrag>(1.0));
   auto module = std::make_unique<DemModule>(std::move(state.particles), LeesEdwardsBox(state.box_size, 1.0),
@@ -281,8 +286,14 @@ TEST(StiffnessRuleInAModule, KnSettlesBeforeUntilTheStepFollowsItAndTheOverlapMe
   // biased for collisions, whose overlaps go as k_n^-1/2: 35% (21% seen).
   EXPECT_NEAR(sum / static_cast<double>(steps), 2e-3, 0.35 * 2e-3);
   bool explained = false;
-  for (const auto& [key, value] : module->facts()) explained = explained || key == "contact_stiffness_rule";
+  std::vector<std::string> steps_told;
+  for (const auto& [key, value] : module->facts()) {
+    explained = explained || key == "contact_stiffness_rule";
+    if (key == "timestep") steps_told.push_back(value);
+  }
   EXPECT_TRUE(explained);
+  // The facts describe the step of the k_n held, not the initial one, and only once.
+  EXPECT_EQ(steps_told, std::vector<std::string>{std::to_string(contact_step(settled))});
   ASSERT_FALSE(module->figures().empty());
   EXPECT_EQ(module->figures()[0].first, "contact_stiffness");
   EXPECT_DOUBLE_EQ(module->figures()[0].second, settled);

@@ -39,6 +39,9 @@ struct DemOptions {
   // the auto step, the adaptive step's ceiling, at a given k_n: the step follows k_n.
   std::optional<StiffnessRuleSettings> stiffness_rule;
   std::function<double(double)> timestep_for_stiffness;
+  // The facts of the step (time scales, step, rule, limit) at a given k_n: with the rule they
+  // describe the k_n held at the end, not the initial one.
+  std::function<std::vector<std::pair<std::string, std::string>>(double)> step_facts_for_stiffness;
   // `compression`: the box shrinks under shear until the volume fraction reaches its target.
   std::optional<ShearCompression> compression;
   // Facts about how the scene was turned into this module (time step choice, packing ...).
