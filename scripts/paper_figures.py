@@ -58,6 +58,7 @@ PAPER = {
 }
 Z_J_WINDOW = 0.011        # the paper's extrapolation window phi_J - phi <= 0.011
 Z_J_MAX_MU = 0.75         # the paper does not extrapolate Z_J above mu = 0.75
+NEAR_FIT_WINDOW = 0.05     # Eq. 1 again over the points this close to the phi_J of the fit over all
 DEFICIT_CROSSOVER = 0.06  # Fig. 3: n ~ 1 below delta phi ~ 0.06, n ~ 0.3 above
 
 
@@ -127,6 +128,10 @@ def read_point(folder, entry):
     # A state whose overlaps did not fall as the stiffness rule raised k_n is jammed: it has no
     # hard-sphere flow, and it is left out of the fits (and named).
     point["jammed"] = bool(physics.get("contact_stiffness_jammed", 0))
+    # A rule that ended at its k_n bound with the overlap still off its target did not reach the
+    # hard-sphere state it was asked for (the rule's own explanation says so, in these words):
+    # the point measured a soft sphere, and is left out of the fits like a jammed one.
+    point["stiffness_at_bound"] = "k_n at its bound" in str(physics.get("contact_stiffness_rule", ""))
     return point
 
 
@@ -312,11 +317,12 @@ def main():
     points = read_sweeps(args.indexes, problems)
     if args.export:
         export_data(points, args.export)
-    jammed = [p for p in points if p["jammed"]]
+    jammed = [p for p in points if p["jammed"] or p["stiffness_at_bound"]]
     for p in jammed:
-        problems.add(f"{p['name']} (mu = {p['mu']:g}, phi = {p['phi']:g}) is jammed (its overlaps did not fall with "
-                     "k_n); left out of the fits")
-    points = [p for p in points if not p["jammed"]]
+        why = ("is jammed (its overlaps did not fall with k_n)" if p["jammed"] else
+               "ended with k_n at the rule's bound and its overlap off the target (not in the hard-sphere limit)")
+        problems.add(f"{p['name']} (mu = {p['mu']:g}, phi = {p['phi']:g}) {why}; left out of the fits")
+    points = [p for p in points if not (p["jammed"] or p["stiffness_at_bound"])]
     series = {}
     for p in points:
         if p["critical_load"] == 0.0:
@@ -327,7 +333,9 @@ def main():
     mus = sorted(series)
     colours = {mu: plt.cm.viridis(k / max(len(mus) - 1, 1)) for k, mu in enumerate(mus)}
     results = {"points": len(points), "particles": sorted({p["particles"] for p in points}), "mu": {},
-               "jammed": [{"mu": p["mu"], "phi": p["phi"], "stiffness": p["stiffness"]} for p in jammed]}
+               "jammed": [{"mu": p["mu"], "phi": p["phi"], "stiffness": p["stiffness"],
+                           "why": "jammed" if p["jammed"] else "k_n at its bound, overlap off the target"}
+                          for p in jammed]}
 
     # Fig. 1a: Eq. 1 per mu.
     fig, ax = plt.subplots(figsize=(5, 4))
@@ -346,6 +354,17 @@ def main():
                    "--exponent", "free")
         entry["phi_J_free_p"], entry["phi_J_free_p_err"] = value(free, "phi_J")
         entry["p_free"], entry["p_free_err"] = value(free, "p")
+        # Eq. 1 over the points near jamming only (phi_J - phi <= NEAR_FIT_WINDOW of the fit over
+        # all, at least 3 points): where alpha is not constant over the whole range (the
+        # hydrodynamic part weighs more at low phi), this is the divergence itself.
+        entry["phi_J_near"] = entry["phi_J_near_err"] = entry["near_points"] = math.nan
+        if result:
+            near = entry["phi_J"] - phi <= NEAR_FIT_WINDOW
+            if near.sum() >= 3:
+                close = fit("viscosity", f"viscosity_near_mu{mu:g}", ["phi", "eta_s", "err"],
+                            zip(phi[near], eta[near], err[near]))
+                entry["phi_J_near"], entry["phi_J_near_err"] = value(close, "phi_J")
+                entry["near_points"] = int(near.sum())
         if result:
             line = np.linspace(phi.min() - 0.01, entry["phi_J"] - 2e-3, 200)
             ax.plot(line, eq1(line, entry["phi_J"], entry["alpha"]), "-.", color=colours[mu], lw=1)
@@ -718,6 +737,12 @@ def cost_table(series, clm, fitted):
     return {"rows": rows, "total": total}
 
 
+def near_fit(entry):
+    if not entry.get("near_points") == entry.get("near_points"):
+        return "-"
+    return f"{fmt((entry['phi_J_near'], entry['phi_J_near_err']), 4)} ({entry['near_points']} points)"
+
+
 def write_tables(out, results):
     t1 = ["| | a | b | c | beta | chi2/dof | note |", "|---|---|---|---|---|---|---|"]
     for mu, t in results["table1"].items():
@@ -771,18 +796,21 @@ def write_tables(out, results):
                 "every bin alike (chi2/dof then has no scale).\n\n" + "\n".join(t1) + "\n")
 
     lines = [f"Measurements from {results['points']} points of {results['particles']} spheres.", "",
-             "| mu | points | phi_J (Eq. 1, p = -2; error scaled by sqrt(chi2/dof) when > 1) | chi2/dof | phi_J (p free) | p | alpha | Z_J | Z_J from |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| mu | points | phi_J (Eq. 1, p = -2; error scaled by sqrt(chi2/dof) when > 1) | chi2/dof | phi_J (p free) | p | "
+             f"phi_J (p = -2, points within {NEAR_FIT_WINDOW:g} of it) | alpha | Z_J | Z_J from |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for mu, e in results["mu"].items():
         scaled = e["phi_J_err"] * math.sqrt(max(e["viscosity_chi2_dof"], 1.0))
         lines.append(f"| {mu} | {e['points']} | {fmt((e['phi_J'], e['phi_J_err']), 4)} (± {scaled:.2g} scaled) | "
                      f"{e['viscosity_chi2_dof']:.1f} | "
                      f"{fmt((e['phi_J_free_p'], e['phi_J_free_p_err']), 4)} | {fmt((e['p_free'], e['p_free_err']))} | "
+                     f"{near_fit(e)} | "
                      f"{fmt((e['alpha'], e['alpha_err']))} | {fmt((e['Z_J'], e['Z_J_err']))} | {e['Z_J_source']} |")
     if results.get("jammed"):
-        lines += ["", "Left out of every fit as jammed (the stiffness rule found overlaps that did not fall with "
-                  "k_n): " + ", ".join(f"mu = {j['mu']:g} at phi = {j['phi']:g} (k_n {j['stiffness']:.3g})"
-                                       for j in results["jammed"]) + "."]
+        lines += ["", "Left out of every fit, as jammed (the stiffness rule found overlaps that did not fall with "
+                  "k_n) or not in the hard-sphere limit (k_n at the rule's bound, the overlap off its target): " +
+                  ", ".join(f"mu = {j['mu']:g} at phi = {j['phi']:g} (k_n {j['stiffness']:.3g}: {j['why']})"
+                            for j in results["jammed"]) + "."]
     lines += ["", "| quantity | thicket | paper |", "|---|---|---|"]
     mus = list(results["mu"].values())
     if mus:
