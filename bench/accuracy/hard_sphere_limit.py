@@ -429,8 +429,11 @@ def analyse(args):
         lines += ["## Other knobs at k_n = 1e7", "", "| mu | phi | knob | eta_s | Z | <theta^2> | b | c | beta | wall s |",
                   "|---|---|---|---|---|---|---|---|---|---|"]
         reference = {(p["mu"], p["phi"]): p for p in rows if p["part"] == "stiffness" and p["stiffness"] == 1e7}
+        shown = set()
         for p in sorted(knobs, key=lambda p: (p["mu"], p["knob"])):
-            for label, q in [("reference (gap_min 0.01, full, St 0.04)", reference.get((p["mu"], p["phi"]))),
+            first = (p["mu"], p["phi"]) not in shown
+            shown.add((p["mu"], p["phi"]))
+            for label, q in [("reference (gap_min 0.01, full, St 0.04)", reference.get((p["mu"], p["phi"])) if first else None),
                              (p["knob"], p)]:
                 if q is None:
                     continue
