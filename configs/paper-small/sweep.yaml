@@ -6,12 +6,13 @@
 # overlap of 1e-4 d_s, base.yaml), 6 friction coefficients x 8-9 volume fractions from about
 # phi_J(mu) - 0.1 (Fig. 3's second regime) up to within ~0.005 of the hard-sphere phi_J(mu)
 # that the convergence study found (docs/speed-accuracy.md, "The hard-sphere limit"), and the
-# critical load model scan (Figs. 4b,c): 75 points. Measured: see docs/reproduction.md.
+# critical load model scan (Figs. 4b,c): 76 points. Measured: see docs/reproduction.md.
 base: base.yaml
 output: results
 grid:
   # Figs. 1-3 and 4a. The frictionless series ends within 0.011 of its phi_J (about 0.645 for
-  # 500 rigid spheres) at three points, for the paper's Z_J extrapolation.
+  # 500 rigid spheres) at three flowing points (0.635, 0.638 below, 0.64), for the paper's Z_J
+  # extrapolation.
   - {forces.contact.friction: [1.0e-4], volume_fraction: [0.52, 0.55, 0.58, 0.60, 0.62, 0.63, 0.635, 0.64, 0.643]}
   - {forces.contact.friction: [0.1], volume_fraction: [0.50, 0.54, 0.57, 0.59, 0.60, 0.61, 0.615, 0.62, 0.625]}
   - {forces.contact.friction: [0.2], volume_fraction: [0.50, 0.53, 0.56, 0.58, 0.59, 0.60, 0.605, 0.61]}
@@ -27,3 +28,7 @@ grid:
   # The frictional fraction changes between F_CLM = 30 and 300 (sigma/sigma* ~ 15 to 0.3).
   - {forces.contact.friction: [0.5], volume_fraction: [0.54], forces.contact.critical_load: [60.0, 150.0, 200.0]}
   - {forces.contact.friction: [0.5], volume_fraction: [0.52, 0.56], forces.contact.critical_load: [100.0, 150.0, 200.0]}
+  # Added after the first 9 frictionless points (appended, so that no point's number changes):
+  # at 0.643 the stiffness rule ran into its bound (jammed or nearly, for 500 rigid spheres; left
+  # out of the fits), which left two flowing points within 0.011 of phi_J = 0.645.
+  - {forces.contact.friction: [1.0e-4], volume_fraction: [0.638]}
