@@ -14,7 +14,9 @@ grid:
   # 500 rigid spheres) at three flowing points (0.635, 0.638 below, 0.64), for the paper's Z_J
   # extrapolation.
   - {forces.contact.friction: [1.0e-4], volume_fraction: [0.52, 0.55, 0.58, 0.60, 0.62, 0.63, 0.635, 0.64, 0.643]}
-  - {forces.contact.friction: [0.1], volume_fraction: [0.50, 0.54, 0.57, 0.59, 0.60, 0.61, 0.615, 0.62, 0.625]}
+  # mu = 0.1: phi_J is about 0.6225 (0.62 needed the k_n bound): the last point, 0.625 before,
+  # is 0.6175, replaced in place so that no point's number changes.
+  - {forces.contact.friction: [0.1], volume_fraction: [0.50, 0.54, 0.57, 0.59, 0.60, 0.61, 0.615, 0.62, 0.6175]}
   - {forces.contact.friction: [0.2], volume_fraction: [0.50, 0.53, 0.56, 0.58, 0.59, 0.60, 0.605, 0.61]}
   - {forces.contact.friction: [0.5], volume_fraction: [0.48, 0.51, 0.54, 0.56, 0.57, 0.575, 0.58, 0.585]}
   - {forces.contact.friction: [1.0], volume_fraction: [0.47, 0.50, 0.53, 0.55, 0.56, 0.565, 0.57, 0.575]}
