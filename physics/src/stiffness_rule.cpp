@@ -108,6 +108,7 @@ std::optional<double> StiffnessRule::update(const OverlapSample& sample, const C
   const double wanted = stiffness_ * factor;
   const double next = std::clamp(wanted, settings_.smallest_stiffness, settings_.largest_stiffness);
   bounded_ = next != wanted;
+  bounded_wanted_ = wanted;
   if (next == stiffness_) return std::nullopt;
   changes_.push_back(StiffnessChange{clock, stiffness_, next, measured, covered});
   stiffness_ = next;
@@ -126,7 +127,12 @@ std::string StiffnessRule::explanation() const {
     out << "; the last window measured " << *last_measured_ << " d_s";
     if (std::abs(ratio - 1.0) > settings_.tolerance) {
       out << " (" << ratio << " x the target";
-      if (bounded_) out << ", k_n at its bound: widen forces.contact.auto_stiffness.smallest/largest";
+      // The decision follows the mean load of the windows near the target, which may ask for
+      // more (or less) than this last window alone: say what it asked for.
+      if (bounded_) {
+        out << ", k_n at its bound; the windows' mean load asked for k_n " << bounded_wanted_
+            << ": widen forces.contact.auto_stiffness.smallest/largest";
+      }
       out << (bounded_ ? ")" : "; k_n was rescaled from it for the rest of the run)");
     }
   } else {

@@ -158,6 +158,8 @@ TEST(StiffnessRule, TheBoundsHoldAndTheExplanationSaysSo) {
   drive(rule, 50.0, 2.0);
   EXPECT_DOUBLE_EQ(rule.stiffness(), 2e3);
   EXPECT_NE(rule.explanation().find("bound"), std::string::npos) << rule.explanation();
+  // What the cut change asked for: the load 50 wants 5e4, a window may raise k_n 10x, so 2e4.
+  EXPECT_NE(rule.explanation().find("asked for k_n 20000"), std::string::npos) << rule.explanation();
   EXPECT_THROW(StiffnessRule(StiffnessRuleSettings{.initial_stiffness = 1e13}, 1.0), std::invalid_argument);
 }
 

@@ -115,6 +115,7 @@ class StiffnessRule {
   std::optional<double> last_measured_;
   bool settled_ = false;
   bool bounded_ = false;  // the last change was cut to a bound
+  double bounded_wanted_ = 0.0;  // the k_n that change asked for
   bool jammed_ = false;
   // The loads (measured overlap x k_n) of the windows since the overlaps came within a factor 3
   // of the target, with the k_n of each: the mean of those at about the current k_n sets it.
