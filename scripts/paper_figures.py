@@ -440,6 +440,35 @@ def main():
             if len(rows) >= 2 else None
         results["within_gap_min"] = {"mu": within, "q": value(relation_within, "q")}
 
+    # The same chain from the phi_J of Eq. 1 over the points near jamming only: Z_J (touching,
+    # and within h_min) extrapolated to it, and Eq. 2's q on those.
+    near_chain = {}
+    for mu in mus:
+        s, entry = series[mu], results["mu"][f"{mu:g}"]
+        if mu > Z_J_MAX_MU or not entry.get("phi_J_near") == entry.get("phi_J_near"):
+            continue
+        phi = np.array([p["phi"] for p in s])
+        distance = entry["phi_J_near"] - phi
+        window = Z_J_WINDOW if (distance <= Z_J_WINDOW).sum() >= 3 else \
+            float(np.sort(distance)[min(2, len(phi) - 1)]) + 1e-9
+        row = {"phi_J": entry["phi_J_near"], "phi_J_err": entry["phi_J_near_err"], "window": window}
+        for key, name in (("Z", "touching"), ("Z_within_gap_min", "within_gap_min")):
+            if not all(p[key] == p[key] for p in s):
+                continue
+            result = fit("jamming-contacts", f"jamming_contacts_near_{name}_mu{mu:g}", ["phi", "Z", "err"],
+                         zip(phi, [p[key] for p in s], [p[key + "_err"] for p in s]),
+                         "--phi-j", entry["phi_J_near"], "--phi-j-stderr", entry["phi_J_near_err"], "--window", window)
+            row[name] = value(result, "Z_J")
+        near_chain[f"{mu:g}"] = row
+    if near_chain:
+        for name in ("touching", "within_gap_min"):
+            rows = [(e["phi_J"], e[name][0], e["phi_J_err"]) for e in near_chain.values()
+                    if name in e and e[name][0] == e[name][0] and e["phi_J_err"] > 0]
+            relation_near = fit("jamming-relation", f"jamming_relation_near_{name}", ["phi_J", "Z_J", "err"], rows) \
+                if len(rows) >= 2 else None
+            near_chain.setdefault("q", {})[name] = value(relation_near, "q")
+        results["near_jamming_fit"] = near_chain
+
     # Fig. 2: phi_J(mu), Z_J(mu), inset Z_J(phi_J) with Eq. 2.
     fig, (a1, a2) = plt.subplots(2, 1, figsize=(5, 6.5), sharex=True)
     for mu in mus:
@@ -824,6 +853,19 @@ def write_tables(out, results):
         for mu, e in w["mu"].items():
             lines.append(f"| Z_J, mu = {mu}, Z counted within h_min | {fmt((e['Z_J'], e['Z_J_err']))} | |")
         lines.append(f"| q (Eq. 2), Z counted within h_min | {fmt(tuple(w['q']), 4)} | {PAPER['q']} |")
+    chain = results.get("near_jamming_fit")
+    if chain:
+        for mu, e in chain.items():
+            if mu == "q":
+                continue
+            cells = ", ".join(f"{fmt(tuple(e[name]))} ({label})" for name, label in
+                              (("touching", "touching"), ("within_gap_min", "within h_min")) if name in e)
+            lines.append(f"| Z_J, mu = {mu}, at the phi_J of the near-jamming fit ({e['phi_J']:.4g}; "
+                         f"window {e['window']:.3f}) | {cells} | |")
+        for name, label in (("touching", "touching"), ("within_gap_min", "within h_min")):
+            if name in chain.get("q", {}):
+                lines.append(f"| q (Eq. 2), near-jamming phi_J, Z {label} | {fmt(tuple(chain['q'][name]), 4)} | "
+                             f"{PAPER['q']} |")
     for key, d in results["deficit"].items():
         paper = PAPER["n_low"] if "below" in key else PAPER["n_high"]
         lo, hi = d["delta_phi_range"]
