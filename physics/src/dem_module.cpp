@@ -5,6 +5,7 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "thicket/framework/simulation_error.hpp"
 #include "thicket/physics/final_state.hpp"
@@ -299,12 +300,13 @@ std::vector<std::pair<std::string, std::string>> DemModule::facts() const {
   if (stiffness_rule_ && adjustable_ && options_.step_facts_for_stiffness) {
     // The step's facts at the k_n the rule holds now (the ones built with the scene are those of
     // the initial k_n, which the run left behind).
-    for (auto& [key, text] : options_.step_facts_for_stiffness(adjustable_->stiffness())) {
-      const auto same = std::find_if(facts.begin(), facts.end(), [&](const auto& fact) { return fact.first == key; });
+    for (auto& fact : options_.step_facts_for_stiffness(adjustable_->stiffness())) {
+      const std::string& key = fact.first;
+      const auto same = std::find_if(facts.begin(), facts.end(), [&key](const auto& old) { return old.first == key; });
       if (same != facts.end()) {
-        same->second = text;
+        same->second = std::move(fact.second);
       } else {
-        facts.emplace_back(key, text);
+        facts.push_back(std::move(fact));
       }
     }
   }
