@@ -4,15 +4,18 @@
 # 1872 spheres, 10 strain units of averaging after 2 of warm-up, 11 friction coefficients from
 # 1e-4 to 10 with 10-11 volume fractions each from phi = 0.45 up to near phi_J(mu), and the critical load model
 # scan at mu = 0.5 (phi = 0.54, with 0.50, 0.52 and 0.56 for Fig. 4c): 159 points. The volume
-# fractions approach each phi_J(mu) measured by the reduced set (configs/paper-small) to about
-# 0.005; the packer reaches phi = 0.65 at most. Cost: see docs/reproduction.md (several hours on
-# 2 cores; the points are independent, so K ranks take about 1/K of it).
+# fractions approach each phi_J(mu) measured by the reduced set (configs/paper-small): for
+# mu <= 0.1 its hard-sphere phi_J (0.645 at mu = 1e-4, 0.624 at 0.1, docs/reproduction.md; about
+# 0.635 at 0.05 by interpolation), for
+# mu >= 0.2 still the soft run's (higher; to be lowered as the reduced set measures them, or the
+# densest points will end at the stiffness rule's bound). Cost: see docs/reproduction.md (many
+# hours on 2 cores; the points are independent, so K ranks take about 1/K of it).
 base: base.yaml
 output: results
 grid:
-  - {forces.contact.friction: [1.0e-4, 0.01], volume_fraction: [0.45, 0.50, 0.55, 0.58, 0.60, 0.62, 0.63, 0.635, 0.64, 0.645, 0.65]}
-  - {forces.contact.friction: [0.05], volume_fraction: [0.45, 0.50, 0.55, 0.58, 0.60, 0.61, 0.62, 0.625, 0.63, 0.635, 0.64]}
-  - {forces.contact.friction: [0.1], volume_fraction: [0.45, 0.50, 0.54, 0.57, 0.59, 0.60, 0.61, 0.615, 0.62, 0.625, 0.63]}
+  - {forces.contact.friction: [1.0e-4, 0.01], volume_fraction: [0.45, 0.50, 0.55, 0.58, 0.60, 0.62, 0.63, 0.635, 0.638, 0.64, 0.642]}
+  - {forces.contact.friction: [0.05], volume_fraction: [0.45, 0.50, 0.55, 0.58, 0.60, 0.61, 0.62, 0.625, 0.628, 0.631, 0.633]}
+  - {forces.contact.friction: [0.1], volume_fraction: [0.45, 0.50, 0.54, 0.57, 0.59, 0.60, 0.605, 0.61, 0.615, 0.6175, 0.62]}
   - {forces.contact.friction: [0.2], volume_fraction: [0.45, 0.50, 0.53, 0.56, 0.58, 0.59, 0.60, 0.605, 0.61, 0.615, 0.62]}
   - {forces.contact.friction: [0.3], volume_fraction: [0.45, 0.50, 0.53, 0.55, 0.57, 0.58, 0.59, 0.595, 0.60, 0.605, 0.61]}
   - {forces.contact.friction: [0.5], volume_fraction: [0.45, 0.50, 0.52, 0.54, 0.56, 0.57, 0.575, 0.58, 0.585, 0.59, 0.595]}
