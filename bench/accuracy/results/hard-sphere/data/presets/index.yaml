@@ -17,3 +17,19 @@ points:
     accuracy: balanced
   summary: point-0001.summary.yaml
   data: point-0001.json
+- name: point-0002
+  status: complete
+  set:
+    forces.contact.friction: 0.0001
+    volume_fraction: 0.63
+    accuracy: accurate
+  summary: point-0002.summary.yaml
+  data: point-0002.json
+- name: point-0003
+  status: complete
+  set:
+    forces.contact.friction: 0.5
+    volume_fraction: 0.575
+    accuracy: fast
+  summary: point-0003.summary.yaml
+  data: point-0003.json
