@@ -27,10 +27,11 @@ warm-up, 6 averaged), with a fixed k_n:
              (against 1e-2), lubrication `normal` (against `full`), St 0.01 (against 0.04).
   presets    `fast`, `balanced` and `accurate` at the three nearest points (their errors near
              jamming against the extrapolated limit).
-The limit k_n -> infinity of each quantity is fitted as Q(delta) = Q_inf + A delta^p over the
-measured mean overlap delta of the points of one (mu, phi) (scipy's curve_fit with the blocked
-standard errors as weights, p > 0), and the overlap at which Q is within the paper's error bar of
-Q_inf is read off the fitted curve.
+The limit k_n -> infinity of each quantity, per (mu, phi), is its stiffest run plus the tail its
+last change implies if Q = Q_inf + A delta^p goes on (delta the mean overlap; p fitted jointly
+over every (mu, phi) of the quantity with scipy, weighted by the blocked standard errors), with
+an error that holds the whole tail; the overlap from which every stiffer run is within the
+paper's error bar of that limit is reported, or "not reached".
 """
 import argparse
 import json
@@ -222,14 +223,15 @@ def eq3_fit(point, which="total"):
         return {k: (math.nan, math.nan) for k in "a b c beta".split()}
 
 
-def joint_limit_fit(series):
-    """Q_g(delta) = Q_inf,g + A_g (delta/1e-4)^p over every group g of one quantity, with one
-    exponent p for all (a group's four or five stiffnesses cannot fix three parameters alone),
-    weighted by the standard errors. {group: (Q_inf, its error, A)} and p, or ({}, nan)."""
+def joint_exponent(series):
+    """The exponent p of Q_g(delta) = Q_inf,g + A_g (delta/1e-4)^p fitted over every group g of
+    one quantity at once (a group's four or five stiffnesses cannot fix three parameters alone),
+    weighted by the standard errors; nan without a group of 3 runs. Only p is used: the limits
+    come from limit_from_stiffest."""
     from scipy.optimize import least_squares
     groups = [g for g, rows in series.items() if len(rows) >= 3]
     if not groups:
-        return {}, math.nan
+        return math.nan
     data = [np.asarray(series[g], dtype=float) for g in groups]
 
     def residuals(x):
@@ -250,16 +252,7 @@ def joint_limit_fit(series):
             [-np.inf] * len(start) + [0.05], [np.inf] * len(start) + [2.0]))
         if best is None or fit.cost < best.cost:
             best = fit
-    jacobian = best.jac
-    try:
-        covariance = np.linalg.inv(jacobian.T @ jacobian)
-    except np.linalg.LinAlgError:
-        covariance = np.full((len(best.x), len(best.x)), np.nan)
-    dof = max(len(best.fun) - len(best.x), 1)
-    scale = max(1.0, 2.0 * best.cost / dof)  # errors scaled by sqrt(chi2/dof) when above 1
-    result = {g: (float(best.x[2 * k]), float(math.sqrt(abs(covariance[2 * k, 2 * k]) * scale)), float(best.x[2 * k + 1]))
-              for k, g in enumerate(groups)}
-    return result, float(best.x[-1])
+    return float(best.x[-1])
 
 
 def tolerance_of(quantity, value):
@@ -348,7 +341,7 @@ def analyse(args):
 
     exponents = {}
     for q in quantities:
-        _, exponents[q] = joint_limit_fit({g: series_of(q, points) for g, points in groups.items()})
+        exponents[q] = joint_exponent({g: series_of(q, points) for g, points in groups.items()})
     lines += ["The exponent p of each quantity, fitted jointly over every (mu, phi): " +
               ", ".join(f"{q} {exponents[q]:.2f}" for q in quantities) + ".", ""]
     for (part, mu, phi), points in sorted(groups.items()):
