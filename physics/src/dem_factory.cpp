@@ -303,15 +303,17 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
     settings.largest_stiffness = rule.real("largest");
     options.stiffness_rule = settings;
     // The auto step at another k_n: the same time scales with the contact time of that k_n.
-    options.timestep_for_stiffness = [scales_in, safety = integrator.real("safety")](double stiffness) {
+    // The same time scales with the contact time of another k_n, and the auto step they give.
+    const auto scales_at = [scales_in](double stiffness) {
       TimescaleInputs inputs = scales_in;
       inputs.contact_stiffness = stiffness;
-      return choose_timestep(model_timescales(inputs), std::nullopt, safety).timestep;
+      return model_timescales(inputs);
     };
-    options.step_facts_for_stiffness = [scales_in, safety = integrator.real("safety"), step_facts](double stiffness) {
-      TimescaleInputs inputs = scales_in;
-      inputs.contact_stiffness = stiffness;
-      const std::vector<Timescale> at_stiffness = model_timescales(inputs);
+    options.timestep_for_stiffness = [scales_at, safety = integrator.real("safety")](double stiffness) {
+      return choose_timestep(scales_at(stiffness), std::nullopt, safety).timestep;
+    };
+    options.step_facts_for_stiffness = [scales_at, safety = integrator.real("safety"), step_facts](double stiffness) {
+      const std::vector<Timescale> at_stiffness = scales_at(stiffness);
       return step_facts(at_stiffness, choose_timestep(at_stiffness, std::nullopt, safety));
     };
   }
