@@ -255,6 +255,26 @@ def value(fit, name):
     return float(entry["value"]), float(entry.get("stderr", 0.0) if not entry.get("fixed") else 0.0)
 
 
+def z_j_window(distance):
+    """The extrapolation window over phi_J - phi: the paper's, or where fewer than three points lie
+    in it (e.g. the packer's phi limit) the nearest three, which the tables then say."""
+    if (distance <= Z_J_WINDOW).sum() >= 3:
+        return Z_J_WINDOW
+    return float(np.sort(distance)[min(2, len(distance) - 1)]) + 1e-9
+
+
+def extrapolate_z_j(fit, name, phi, Z, Z_err, phi_J, phi_J_err, window):
+    """Z_J: Z(phi) extrapolated linearly to phi_J over phi_J - phi <= window (`thicket fit`)."""
+    return fit("jamming-contacts", name, ["phi", "Z", "err"], zip(phi, Z, Z_err),
+               "--phi-j", phi_J, "--phi-j-stderr", phi_J_err, "--window", window)
+
+
+def jamming_relation(fit, name, rows):
+    """Eq. 2's fit (q) on (phi_J, Z_J, phi_J's error) rows with an error, or None below two."""
+    rows = [row for row in rows if row[2] > 0]
+    return fit("jamming-relation", name, ["phi_J", "Z_J", "err"], rows) if len(rows) >= 2 else None
+
+
 def eq1(phi, phi_J, alpha, p=-2.0):
     return alpha * (phi_J - phi) ** p
 
@@ -384,14 +404,9 @@ def main():
         entry["Z_J_source"] = "none"
         if mu > Z_J_MAX_MU or not entry["phi_J"] == entry["phi_J"]:
             continue
-        near = entry["phi_J"] - phi <= Z_J_WINDOW
-        window = Z_J_WINDOW
-        if near.sum() < 3:
-            # Too few points in the paper's window (e.g. the packer's phi limit): the nearest
-            # three, said so in the tables.
-            window = float(np.sort(entry["phi_J"] - phi)[min(2, len(phi) - 1)]) + 1e-9
-        result = fit("jamming-contacts", f"jamming_contacts_mu{mu:g}", ["phi", "Z", "err"], zip(phi, Z, Z_err),
-                     "--phi-j", entry["phi_J"], "--phi-j-stderr", entry["phi_J_err"], "--window", window)
+        window = z_j_window(entry["phi_J"] - phi)
+        result = extrapolate_z_j(fit, f"jamming_contacts_mu{mu:g}", phi, Z, Z_err,
+                                 entry["phi_J"], entry["phi_J_err"], window)
         entry["Z_J"], entry["Z_J_err"] = value(result, "Z_J")
         entry["Z_J_window"] = window
         if result:
@@ -406,9 +421,7 @@ def main():
     # Eq. 2 on the extrapolated (phi_J, Z_J); then Z_J = 2 q phi_J / (1 - phi_J) where Z_J
     # could not be extrapolated (mu > 0.75), as the paper does.
     known = [results["mu"][f"{mu:g}"] for mu in mus if results["mu"][f"{mu:g}"]["Z_J_source"] != "none"]
-    relation = fit("jamming-relation", "jamming_relation", ["phi_J", "Z_J", "err"],
-                   [(e["phi_J"], e["Z_J"], e["phi_J_err"]) for e in known if e["phi_J_err"] > 0]) \
-        if len(known) >= 2 else None
+    relation = jamming_relation(fit, "jamming_relation", [(e["phi_J"], e["Z_J"], e["phi_J_err"]) for e in known])
     if len(known) < 2:
         problems.add("Eq. 2 needs Z_J at two friction coefficients at least")
     results["q"], results["q_err"] = value(relation, "q")
@@ -428,16 +441,15 @@ def main():
                 not all(p["Z_within_gap_min"] == p["Z_within_gap_min"] for p in s)):
             continue
         phi = np.array([p["phi"] for p in s])
-        result = fit("jamming-contacts", f"jamming_contacts_within_gap_min_mu{mu:g}", ["phi", "Z", "err"],
-                     zip(phi, [p["Z_within_gap_min"] for p in s], [p["Z_within_gap_min_err"] for p in s]),
-                     "--phi-j", entry["phi_J"], "--phi-j-stderr", entry["phi_J_err"], "--window", entry["Z_J_window"])
+        result = extrapolate_z_j(fit, f"jamming_contacts_within_gap_min_mu{mu:g}", phi,
+                                 [p["Z_within_gap_min"] for p in s], [p["Z_within_gap_min_err"] for p in s],
+                                 entry["phi_J"], entry["phi_J_err"], entry["Z_J_window"])
         if result:
             within[f"{mu:g}"] = {"phi_J": entry["phi_J"], "phi_J_err": entry["phi_J_err"],
                                  "Z_J": value(result, "Z_J")[0], "Z_J_err": value(result, "Z_J")[1]}
     if within:
-        rows = [(e["phi_J"], e["Z_J"], e["phi_J_err"]) for e in within.values() if e["phi_J_err"] > 0]
-        relation_within = fit("jamming-relation", "jamming_relation_within_gap_min", ["phi_J", "Z_J", "err"], rows) \
-            if len(rows) >= 2 else None
+        relation_within = jamming_relation(fit, "jamming_relation_within_gap_min",
+                                           [(e["phi_J"], e["Z_J"], e["phi_J_err"]) for e in within.values()])
         results["within_gap_min"] = {"mu": within, "q": value(relation_within, "q")}
 
     # The same chain from the phi_J of Eq. 1 over the points near jamming only: Z_J (touching,
@@ -448,24 +460,21 @@ def main():
         if mu > Z_J_MAX_MU or not entry.get("phi_J_near") == entry.get("phi_J_near"):
             continue
         phi = np.array([p["phi"] for p in s])
-        distance = entry["phi_J_near"] - phi
-        window = Z_J_WINDOW if (distance <= Z_J_WINDOW).sum() >= 3 else \
-            float(np.sort(distance)[min(2, len(phi) - 1)]) + 1e-9
+        window = z_j_window(entry["phi_J_near"] - phi)
         row = {"phi_J": entry["phi_J_near"], "phi_J_err": entry["phi_J_near_err"], "window": window}
         for key, name in (("Z", "touching"), ("Z_within_gap_min", "within_gap_min")):
             if not all(p[key] == p[key] for p in s):
                 continue
-            result = fit("jamming-contacts", f"jamming_contacts_near_{name}_mu{mu:g}", ["phi", "Z", "err"],
-                         zip(phi, [p[key] for p in s], [p[key + "_err"] for p in s]),
-                         "--phi-j", entry["phi_J_near"], "--phi-j-stderr", entry["phi_J_near_err"], "--window", window)
+            result = extrapolate_z_j(fit, f"jamming_contacts_near_{name}_mu{mu:g}", phi,
+                                     [p[key] for p in s], [p[key + "_err"] for p in s],
+                                     entry["phi_J_near"], entry["phi_J_near_err"], window)
             row[name] = value(result, "Z_J")
         near_chain[f"{mu:g}"] = row
     if near_chain:
         for name in ("touching", "within_gap_min"):
-            rows = [(e["phi_J"], e[name][0], e["phi_J_err"]) for e in near_chain.values()
-                    if name in e and e[name][0] == e[name][0] and e["phi_J_err"] > 0]
-            relation_near = fit("jamming-relation", f"jamming_relation_near_{name}", ["phi_J", "Z_J", "err"], rows) \
-                if len(rows) >= 2 else None
+            relation_near = jamming_relation(fit, f"jamming_relation_near_{name}",
+                                             [(e["phi_J"], e[name][0], e["phi_J_err"]) for e in near_chain.values()
+                                              if name in e and e[name][0] == e[name][0]])
             near_chain.setdefault("q", {})[name] = value(relation_near, "q")
         results["near_jamming_fit"] = near_chain
 
