@@ -3,7 +3,7 @@
 far eta_s, Z, Z without rattlers, <theta>, <theta^2> and the Eq. 3 fit of P(theta) still move
 with the contact stiffness, and with the other knobs near-jamming numbers depend on.
 
-  bench/accuracy/hard_sphere_limit.py run [--part stiffness,step,damped,knobs,presets] [--jobs 2] [--workdir DIR]
+  bench/accuracy/hard_sphere_limit.py run [--part stiffness,step,damped,knobs,presets,inertia] [--jobs 2] [--workdir DIR]
   bench/accuracy/hard_sphere_limit.py export [--workdir DIR]       # the complete points -> data/
   bench/accuracy/hard_sphere_limit.py analyse [--output DIR]         # data/ -> results/hard-sphere/*
 
@@ -27,6 +27,9 @@ warm-up, 6 averaged), with a fixed k_n:
              (against 1e-2), lubrication `normal` (against `full`), St 0.01 (against 0.04).
   presets    `fast`, `balanced` and `accurate` at the three nearest points (their errors near
              jamming against the extrapolated limit).
+  inertia    mu = 10, phi 0.50 at k_n = 1e6 and 1e8 with St 0.0025 and 0.01 (against 0.04),
+             averaged over strain 1-3:
+             whether the frictional drift with k_n is the bounce of stiff, less damped contacts.
 The limit k_n -> infinity of each quantity, per (mu, phi), is its stiffest run plus the tail its
 last change implies if Q = Q_inf + A delta^p goes on (delta the mean overlap; p fitted jointly
 over every (mu, phi) of the quantity with scipy, weighted by the blocked standard errors), with
@@ -118,6 +121,17 @@ PARTS = {
         for mu, phi in NEAREST[:2]
         for knob in ({"forces.lubrication.gap_min": [3.0e-3, 3.0e-2]}, {"forces.lubrication.model": ["normal"]},
                      {"particles.density": [0.01]})
+    ],
+    # Whether the frictional drift with k_n is inertial: at fixed St the lubrication in overlap
+    # (a fixed dashpot) damps a stiffer contact less (damping ratio 3.8 ... 0.12 for k_n 1e5 ...
+    # 1e8 at St 0.04, docs/physics.md), so stiff contacts bounce. At mu = 10, phi 0.50 (mid,
+    # where eta_s falls by 37% and Z by 0.9 from 1e6 to 1e8 at St 0.04) the same two stiffnesses at
+    # St 0.0025 and 0.01 (a 4x and 2x higher damping ratio): if the drift is inertial it shrinks.
+    # Averaged over strain 2 (1-3), not 6: the St 0.04 drift is 10 standard errors of that.
+    "inertia": [
+        {"forces.contact.friction": [10.0], "volume_fraction": [0.50], "particles.density": [density],
+         "forces.contact.stiffness": [1.0e6, 1.0e8], "run.strain": [3.0]}
+        for density in (0.0025, 0.01)
     ],
     # The presets as a user gets them (stiffness auto at their target overlaps, no dashpot) at the
     # nearest points, against the limit of the stiffness part.
@@ -437,6 +451,9 @@ def analyse(args):
                              f"{q['wall_seconds']:.0f} |")
             report["knobs"].append({k: p[k] for k in ["mu", "phi", "knob", "eta_s", "Z", "theta_second_moment", "b", "c",
                                                       "beta", "wall_seconds"]})
+    inertia = [p for p in rows if p["part"] == "inertia"]
+    if inertia:
+        lines += inertia_table(rows, inertia, report)
     presets = [p for p in rows if p["part"] == "presets"]
     if presets:
         lines += ["## The presets near jamming, against the limit of the stiffness part", "",
@@ -477,10 +494,51 @@ def analyse(args):
     return 0
 
 
+def inertia_table(rows, inertia, report):
+    """The inertia part beside the stiffness part's St 0.04 runs of the same (mu, phi): per Stokes
+    number, each quantity at k_n 1e6 and 1e8 and its change between them."""
+    mu, phi = inertia[0]["mu"], inertia[0]["phi"]
+    by_st = {}
+    for p in rows:
+        if p["mu"] == mu and p["phi"] == phi and p["stiffness"] in (1e6, 1e8) and (
+                p["part"] == "inertia" or p["part"] == "stiffness"):
+            density = float((p["entry"]["set"] or {}).get("particles.density", 0.04))
+            by_st.setdefault(density, {})[p["stiffness"]] = p
+    lines = [f"## Inertia: mu = {mu:g}, phi = {phi:g} at k_n 1e6 and 1e8 against the Stokes number", "",
+             "St = rho gdot d_s^2/eta_f (particles.density here); the damping ratio of a contact by the lubrication "
+             "at h_min scales as 1/sqrt(St). The change is 1e8 against 1e6 with the combined error. "
+             "Z_within_gap_min is not in the St 0.04 runs (made before the observer had it).", "",
+             "| St | k_n | mean overlap | eta_s | Z | Z_within_gap_min | <theta^2> | wall s |", "|---" * 8 + "|"]
+    report["inertia"] = []
+    for density in sorted(by_st):
+        runs = by_st[density]
+        for k in sorted(runs):
+            q = runs[k]
+            lines.append(f"| {density:g} | {k:.0e} | {q['mean_overlap']:.2g} | {paper_figures.fmt((q['eta_s'], q['eta_s_err']))} | "
+                         f"{paper_figures.fmt((q['Z'], q['Z_err']), 4)} | "
+                         f"{paper_figures.fmt((q['Z_within_gap_min'], q['Z_within_gap_min_err']), 4)} | "
+                         f"{paper_figures.fmt((q['theta_second_moment'], q['theta_second_moment_err']), 4)} | "
+                         f"{q['wall_seconds']:.0f} |")
+        record = {"St": density, "runs": {f"{k:.0e}": {"eta_s": (q["eta_s"], q["eta_s_err"]), "Z": (q["Z"], q["Z_err"]),
+                                                        "mean_overlap": q["mean_overlap"]} for k, q in runs.items()}}
+        if len(runs) == 2:
+            soft, stiff = runs[1e6], runs[1e8]
+            change = stiff["eta_s"] / soft["eta_s"] - 1.0
+            change_err = stiff["eta_s"] / soft["eta_s"] * math.hypot(stiff["eta_s_err"] / stiff["eta_s"],
+                                                                      soft["eta_s_err"] / soft["eta_s"])
+            dz, dz_err = stiff["Z"] - soft["Z"], math.hypot(stiff["Z_err"], soft["Z_err"])
+            lines.append(f"| {density:g} | change | | {100 * change:+.3g} ± {100 * change_err:.2g}% | "
+                         f"{dz:+.3f} ± {dz_err:.3f} | | | |")
+            record["eta_s_change"] = (change, change_err)
+            record["Z_change"] = (dz, dz_err)
+        report["inertia"].append(record)
+    return lines + [""]
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("command", choices=["run", "export", "analyse"])
-    parser.add_argument("--part", default="stiffness,step,damped,knobs,presets")
+    parser.add_argument("--part", default="stiffness,step,damped,knobs,presets,inertia")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--workdir")
     parser.add_argument("--output", help="analyse: where the tables and figures go (default: results/hard-sphere/, "
