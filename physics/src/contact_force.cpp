@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 
 #include "pair_ranges.hpp"
+#include "thicket/physics/pair_dashpot.hpp"
 
 namespace thicket::physics {
 
@@ -114,8 +115,7 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
   const double* radius = particles.radius.data();
   const double stiffness = parameters_.stiffness;
   const double damping = parameters_.damping;
-  // Per pair with a damping ratio: 2 zeta sqrt(m_eff k_n) = sqrt(m_eff) times this.
-  const double ratio_factor = 2.0 * parameters_.damping_ratio * std::sqrt(stiffness);
+  const double damping_ratio = parameters_.damping_ratio;
   const double* mass = particles.mass.data();
   // Locals, not members: the stores into force[] could alias members, and the compiler would
   // reload every member per pair.
@@ -146,12 +146,10 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
     const Vec3 n(rx * inverse, ry * inverse, rz * inverse);
     const double overlap = touching_distance - distance;
     const Vec3 v_ij = frame.relative_velocity(velocity[pair.i], velocity[pair.j], pair.image);
-    double pair_damping = damping;
-    if (ratio_factor > 0.0) {
-      const double m_i = mass[pair.i];
-      const double m_j = mass[pair.j];
-      pair_damping = ratio_factor * std::sqrt(m_i * m_j / (m_i + m_j));
-    }
+    // The masses are read only for a per-pair dashpot.
+    const double pair_damping = damping_ratio > 0.0 ? pair_dashpot(damping, damping_ratio, stiffness,
+                                                                   reduced_mass(mass[pair.i], mass[pair.j]))
+                                                    : damping;
     const double normal_force =
         stiffness * overlap + pair_damping * (v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z());
 

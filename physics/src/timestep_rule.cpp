@@ -7,15 +7,15 @@
 #include <stdexcept>
 
 #include "thicket/physics/lubrication_resistance.hpp"
+#include "thicket/physics/pair_dashpot.hpp"
 
 namespace thicket::physics {
 
 double viscous_time(const SphereSpecies& first, const SphereSpecies& second,
                     const LubricationTimescaleInputs& lubrication) {
-  const double reduced_mass = first.mass * second.mass / (first.mass + second.mass);
   const double gap_min = lubrication.gap_min * 0.5 * (first.radius + second.radius);
   const LubricationModel model = lubrication.log_squeeze ? LubricationModel::full : LubricationModel::normal;
-  return reduced_mass /
+  return reduced_mass(first.mass, second.mass) /
          lubrication_resistance(model, lubrication.viscosity, first.radius, second.radius, gap_min).normal();
 }
 
@@ -30,7 +30,8 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
     }
     if (inputs.contact_damping_ratio > 0.0) {
       scales.push_back({"dashpot_time", "dashpot time m_eff/gamma_n = sqrt(m_eff/k_n)/(2 zeta)",
-                        std::sqrt(m_eff / *inputs.contact_stiffness) / (2.0 * inputs.contact_damping_ratio), 0.1, 2.0});
+                        m_eff / pair_dashpot(0.0, inputs.contact_damping_ratio, *inputs.contact_stiffness, m_eff),
+                        0.1, 2.0});
     }
   }
   if (inputs.drag_viscosity) {
@@ -52,13 +53,10 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
       for (std::size_t l = k; l < inputs.species.size(); ++l) {
         double tau = viscous_time(inputs.species[k], inputs.species[l], *inputs.lubrication);
         if (dashpot) {
-          const SphereSpecies& first = inputs.species[k];
-          const SphereSpecies& second = inputs.species[l];
-          const double reduced_mass = first.mass * second.mass / (first.mass + second.mass);
-          const double gamma = inputs.contact_damping_ratio > 0.0
-                                   ? 2.0 * inputs.contact_damping_ratio * std::sqrt(reduced_mass * *inputs.contact_stiffness)
-                                   : inputs.contact_damping;
-          tau = 1.0 / (1.0 / tau + gamma / reduced_mass);
+          const double pair_mass = reduced_mass(inputs.species[k].mass, inputs.species[l].mass);
+          const double gamma =
+              pair_dashpot(inputs.contact_damping, inputs.contact_damping_ratio, *inputs.contact_stiffness, pair_mass);
+          tau = 1.0 / (1.0 / tau + gamma / pair_mass);
         }
         if (!shortest || tau < *shortest) {
           shortest = tau;
