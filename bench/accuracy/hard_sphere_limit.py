@@ -27,8 +27,8 @@ warm-up, 6 averaged), with a fixed k_n:
              (against 1e-2), lubrication `normal` (against `full`), St 0.01 (against 0.04).
   presets    `fast`, `balanced` and `accurate` at the three nearest points (their errors near
              jamming against the extrapolated limit).
-  inertia    mu = 10, phi 0.50 at k_n = 1e6 and 1e8 with St 0.0025 and 0.01 (against 0.04),
-             averaged over strain 1-3:
+  inertia    mu = 10, phi 0.50 at k_n = 1e6 and 1e8 with St 0.0025 and 0.01 (against 0.04), and
+             phi 0.55 with St 0.0025, averaged over strain 1-3:
              whether the frictional drift with k_n is the bounce of stiff, less damped contacts.
 The limit k_n -> infinity of each quantity, per (mu, phi), is its stiffest run plus the tail its
 last change implies if Q = Q_inf + A delta^p goes on (delta the mean overlap; p fitted jointly
@@ -128,10 +128,15 @@ PARTS = {
     # where eta_s falls by 37% and Z by 0.9 from 1e6 to 1e8 at St 0.04) the same two stiffnesses at
     # St 0.0025 and 0.01 (a 4x and 2x higher damping ratio): if the drift is inertial it shrinks.
     # Averaged over strain 2 (1-3), not 6: the St 0.04 drift is 10 standard errors of that.
+    # Appended after the mid point had answered (the drift shrinks 6x at St 0.0025): the same at
+    # phi 0.55, 0.02 below phi_J, where eta_s fell 5x from 1e6 to 1e8 at St 0.04.
     "inertia": [
         {"forces.contact.friction": [10.0], "volume_fraction": [0.50], "particles.density": [density],
          "forces.contact.stiffness": [1.0e6, 1.0e8], "run.strain": [3.0]}
         for density in (0.0025, 0.01)
+    ] + [
+        {"forces.contact.friction": [10.0], "volume_fraction": [0.55], "particles.density": [0.0025],
+         "forces.contact.stiffness": [1.0e6, 1.0e8], "run.strain": [3.0]}
     ],
     # The presets as a user gets them (stiffness auto at their target overlaps, no dashpot) at the
     # nearest points, against the limit of the stiffness part.
@@ -207,6 +212,7 @@ def read_data():
             p["theta_second_moment"], p["theta_second_moment_err"] = paper_figures.summary_figure(
                 summary, "force_distribution.theta_second_moment")
             p["wall_seconds"] = float(summary["run"]["wall_seconds"])
+            p["contact_damping"] = contact_damping(summary)
             # <theta> of the mean histogram (linear bins) by the midpoint rule, over the in-range
             # contacts: 1 per snapshot by definition over all contacts, so what it measures is
             # how much of P(theta) lies beyond theta_max or below 0 and the bin width.
@@ -494,44 +500,64 @@ def analyse(args):
     return 0
 
 
+def contact_damping(summary):
+    """The damping ratio zeta of two small spheres in overlap by the lubrication at h_min, and the
+    restitution it gives: S(h_min)/(2 sqrt(m_eff k_n)) = t_c/(2 pi tau_v) from the run's own facts
+    (docs/physics.md, "Normal force"); nan where the run has no lubrication."""
+    physics = summary.get("physics", {})
+    try:
+        t_c = float(str(physics["contact_time"]).split()[0])
+        tau_v = float(str(physics["lubrication_time"]).split()[0])
+    except (KeyError, ValueError):
+        return math.nan, math.nan
+    zeta = t_c / (2.0 * math.pi * tau_v)
+    restitution = math.exp(-math.pi * zeta / math.sqrt(1.0 - zeta * zeta)) if zeta < 1.0 else 0.0
+    return zeta, restitution
+
+
 def inertia_table(rows, inertia, report):
     """The inertia part beside the stiffness part's St 0.04 runs of the same (mu, phi): per Stokes
     number, each quantity at k_n 1e6 and 1e8 and its change between them."""
-    mu, phi = inertia[0]["mu"], inertia[0]["phi"]
-    by_st = {}
-    for p in rows:
-        if p["mu"] == mu and p["phi"] == phi and p["stiffness"] in (1e6, 1e8) and (
-                p["part"] == "inertia" or p["part"] == "stiffness"):
-            density = float((p["entry"]["set"] or {}).get("particles.density", 0.04))
-            by_st.setdefault(density, {})[p["stiffness"]] = p
-    lines = [f"## Inertia: mu = {mu:g}, phi = {phi:g} at k_n 1e6 and 1e8 against the Stokes number", "",
-             "St = rho gdot d_s^2/eta_f (particles.density here); the damping ratio of a contact by the lubrication "
-             "at h_min scales as 1/sqrt(St). The change is 1e8 against 1e6 with the combined error. "
-             "Z_within_gap_min is not in the St 0.04 runs (made before the observer had it).", "",
-             "| St | k_n | mean overlap | eta_s | Z | Z_within_gap_min | <theta^2> | wall s |", "|---" * 8 + "|"]
+    lines = ["## Inertia: the change from k_n 1e6 to 1e8 against the Stokes number", "",
+             "St = rho gdot d_s^2/eta_f (particles.density here). zeta: the damping ratio of two small spheres "
+             "in overlap by the lubrication at h_min, S(h_min)/(2 sqrt(m_eff k_n)) = t_c/(2 pi tau_v) from the "
+             "run's facts, and e the restitution it gives. St 0.04: the stiffness part's runs (averaged over "
+             "strain 1-7, made before the observer had Z_within_gap_min); the others over strain 1-3. The "
+             "change is 1e8 against 1e6 with the combined error.", "",
+             "| mu | phi | St | k_n | zeta, e | mean overlap | eta_s | Z | Z_within_gap_min | <theta^2> | wall s |",
+             "|---" * 11 + "|"]
     report["inertia"] = []
-    for density in sorted(by_st):
-        runs = by_st[density]
-        for k in sorted(runs):
-            q = runs[k]
-            lines.append(f"| {density:g} | {k:.0e} | {q['mean_overlap']:.2g} | {paper_figures.fmt((q['eta_s'], q['eta_s_err']))} | "
-                         f"{paper_figures.fmt((q['Z'], q['Z_err']), 4)} | "
-                         f"{paper_figures.fmt((q['Z_within_gap_min'], q['Z_within_gap_min_err']), 4)} | "
-                         f"{paper_figures.fmt((q['theta_second_moment'], q['theta_second_moment_err']), 4)} | "
-                         f"{q['wall_seconds']:.0f} |")
-        record = {"St": density, "runs": {f"{k:.0e}": {"eta_s": (q["eta_s"], q["eta_s_err"]), "Z": (q["Z"], q["Z_err"]),
-                                                        "mean_overlap": q["mean_overlap"]} for k, q in runs.items()}}
-        if len(runs) == 2:
-            soft, stiff = runs[1e6], runs[1e8]
-            change = stiff["eta_s"] / soft["eta_s"] - 1.0
-            change_err = stiff["eta_s"] / soft["eta_s"] * math.hypot(stiff["eta_s_err"] / stiff["eta_s"],
-                                                                      soft["eta_s_err"] / soft["eta_s"])
-            dz, dz_err = stiff["Z"] - soft["Z"], math.hypot(stiff["Z_err"], soft["Z_err"])
-            lines.append(f"| {density:g} | change | | {100 * change:+.3g} ± {100 * change_err:.2g}% | "
-                         f"{dz:+.3f} ± {dz_err:.3f} | | | |")
-            record["eta_s_change"] = (change, change_err)
-            record["Z_change"] = (dz, dz_err)
-        report["inertia"].append(record)
+    for mu, phi in sorted({(p["mu"], p["phi"]) for p in inertia}):
+        by_st = {}
+        for p in rows:
+            if p["mu"] == mu and p["phi"] == phi and p["stiffness"] in (1e6, 1e8) and p["part"] in ("inertia", "stiffness"):
+                density = float((p["entry"]["set"] or {}).get("particles.density", 0.04))
+                by_st.setdefault(density, {})[p["stiffness"]] = p
+        for density in sorted(by_st):
+            runs = by_st[density]
+            for k in sorted(runs):
+                q = runs[k]
+                zeta, restitution = q["contact_damping"]
+                lines.append(f"| {mu:g} | {phi:g} | {density:g} | {k:.0e} | {zeta:.2f}, {restitution:.2f} | "
+                             f"{q['mean_overlap']:.2g} | {paper_figures.fmt((q['eta_s'], q['eta_s_err']))} | "
+                             f"{paper_figures.fmt((q['Z'], q['Z_err']), 4)} | "
+                             f"{paper_figures.fmt((q['Z_within_gap_min'], q['Z_within_gap_min_err']), 4)} | "
+                             f"{paper_figures.fmt((q['theta_second_moment'], q['theta_second_moment_err']), 4)} | "
+                             f"{q['wall_seconds']:.0f} |")
+            record = {"mu": mu, "phi": phi, "St": density,
+                      "runs": {f"{k:.0e}": {"eta_s": (q["eta_s"], q["eta_s_err"]), "Z": (q["Z"], q["Z_err"]),
+                                            "mean_overlap": q["mean_overlap"], "damping_ratio": q["contact_damping"][0]}
+                               for k, q in runs.items()}}
+            if len(runs) == 2:
+                soft, stiff = runs[1e6], runs[1e8]
+                ratio = stiff["eta_s"] / soft["eta_s"]
+                change_err = ratio * math.hypot(stiff["eta_s_err"] / stiff["eta_s"], soft["eta_s_err"] / soft["eta_s"])
+                dz, dz_err = stiff["Z"] - soft["Z"], math.hypot(stiff["Z_err"], soft["Z_err"])
+                lines.append(f"| {mu:g} | {phi:g} | {density:g} | change | | | {100 * (ratio - 1):+.3g} ± "
+                             f"{100 * change_err:.2g}% | {dz:+.3f} ± {dz_err:.3f} | | | |")
+                record["eta_s_change"] = (ratio - 1.0, change_err)
+                record["Z_change"] = (dz, dz_err)
+            report["inertia"].append(record)
     return lines + [""]
 
 
