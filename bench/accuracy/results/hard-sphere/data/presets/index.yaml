@@ -33,3 +33,11 @@ points:
     accuracy: fast
   summary: point-0003.summary.yaml
   data: point-0003.json
+- name: point-0004
+  status: complete
+  set:
+    forces.contact.friction: 0.5
+    volume_fraction: 0.575
+    accuracy: balanced
+  summary: point-0004.summary.yaml
+  data: point-0004.json

@@ -1,0 +1,63 @@
+# The complete points of a thicket sweep, exported by scripts/paper_figures.py --export:
+# each point's summary and the P(theta) means its figures need (no HDF5 files).
+points:
+- name: point-0000
+  status: complete
+  set:
+    forces.contact.friction: 10.0
+    volume_fraction: 0.5
+    particles.density: 0.0025
+    forces.contact.stiffness: 1000000.0
+    run.strain: 3.0
+  summary: point-0000.summary.yaml
+  data: point-0000.json
+- name: point-0001
+  status: complete
+  set:
+    forces.contact.friction: 10.0
+    volume_fraction: 0.5
+    particles.density: 0.0025
+    forces.contact.stiffness: 100000000.0
+    run.strain: 3.0
+  summary: point-0001.summary.yaml
+  data: point-0001.json
+- name: point-0002
+  status: complete
+  set:
+    forces.contact.friction: 10.0
+    volume_fraction: 0.5
+    particles.density: 0.01
+    forces.contact.stiffness: 1000000.0
+    run.strain: 3.0
+  summary: point-0002.summary.yaml
+  data: point-0002.json
+- name: point-0003
+  status: complete
+  set:
+    forces.contact.friction: 10.0
+    volume_fraction: 0.5
+    particles.density: 0.01
+    forces.contact.stiffness: 100000000.0
+    run.strain: 3.0
+  summary: point-0003.summary.yaml
+  data: point-0003.json
+- name: point-0004
+  status: complete
+  set:
+    forces.contact.friction: 10.0
+    volume_fraction: 0.55
+    particles.density: 0.0025
+    forces.contact.stiffness: 1000000.0
+    run.strain: 3.0
+  summary: point-0004.summary.yaml
+  data: point-0004.json
+- name: point-0005
+  status: complete
+  set:
+    forces.contact.friction: 10.0
+    volume_fraction: 0.55
+    particles.density: 0.0025
+    forces.contact.stiffness: 100000000.0
+    run.strain: 3.0
+  summary: point-0005.summary.yaml
+  data: point-0005.json
