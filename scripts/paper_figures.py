@@ -21,7 +21,8 @@ script writes into FOLDER/fits/; a fit that fails is reported in the tables, not
   Fig. 1a  eta_s(phi) per mu with Eq. 1 fits (p = -2)            -> phi_J(mu), alpha(mu)
   Fig. 1b  Z(phi) per mu, the lines used to extrapolate Z_J      -> Z_J(mu) for mu <= 0.75
   Fig. 2   phi_J(mu), Z_J(mu); inset Z_J against phi_J with Eq. 2 -> q
-  Fig. 3   Z_J - Z against phi_J - phi, log-log, with power laws   -> n (two regimes)
+  Fig. 3   Z_J - Z against phi_J - phi, log-log, with power laws   -> n (two regimes; also
+           with Z counted within h_min, in the tables)
   Fig. 4a  P(theta) of the point nearest jamming per mu, Eq. 3 fits -> Table 1
   Fig. 4b  P(theta) in the CLM scan at phi = 0.54 at each stress, with the low- and high-mu fits
   Fig. 4c  frictional fraction f(sigma/sigma*) per phi, with Eq. 4 from both fits -> alpha
@@ -275,6 +276,34 @@ def jamming_relation(fit, name, rows):
     return fit("jamming-relation", name, ["phi_J", "Z_J", "err"], rows) if len(rows) >= 2 else None
 
 
+def deficit_exponents(fit, problems, deficit, prefix, ax):
+    """Fig. 3's exponents n of Z_J - Z ~ (phi_J - phi)^n, per friction group (rows (delta phi,
+    delta Z, error)), below and above DEFICIT_CROSSOVER; the fitted lines drawn on ax if given."""
+    exponents = {}
+    styles = {"low_mu": "-", "high_mu": "--"}
+    for group, rows in deficit.items():
+        for regime, option in [("below", "--max-delta-phi"), ("above", "--min-delta-phi")]:
+            chosen = [r for r in rows if (r[0] <= DEFICIT_CROSSOVER) == (regime == "below")]
+            key = f"{group}_{regime}_{DEFICIT_CROSSOVER:g}"
+            span = (min(r[0] for r in chosen), max(r[0] for r in chosen)) if chosen else (math.nan, math.nan)
+            exponents[key] = {"rows": len(chosen), "n": math.nan, "n_err": math.nan, "delta_phi_range": span}
+            # An exponent needs a range: at least 4 rows over a factor 1.5 in delta phi.
+            if len(chosen) < 4 or span[1] < 1.5 * span[0]:
+                problems.add(f"contact deficit {prefix}{key}: {len(chosen)} rows over delta phi "
+                             f"{span[0]:.3g}-{span[1]:.3g}, too few or too narrow for an exponent")
+                continue
+            result = fit("contact-deficit", f"contact_deficit_{prefix}{key}", ["delta_phi", "delta_Z", "err"], chosen,
+                         option, DEFICIT_CROSSOVER)
+            n, n_err = value(result, "n")
+            exponents[key].update({"n": n, "n_err": n_err})
+            if result and ax is not None:
+                pre = value(result, "prefactor")[0]
+                x = np.array(sorted(r[0] for r in chosen))
+                ax.plot(x, pre * x**n, styles[group], color="k", lw=1,
+                        label=f"{group.replace('_', ' ')}, {regime} {DEFICIT_CROSSOVER:g}: n = {n:.2f}")
+    return exponents
+
+
 def eq1(phi, phi_J, alpha, p=-2.0):
     return alpha * (phi_J - phi) ** p
 
@@ -519,29 +548,28 @@ def main():
             ax.errorbar(d[:, 0], d[:, 1], yerr=d[:, 2], fmt="o" if e["Z_J_source"] != "Eq. 2" else "s",
                         color=colours[mu], ms=4, label=f"mu = {mu:g}")
             deficit["low_mu" if mu <= 0.06 else "high_mu"].extend(rows)
-    results["deficit"] = {}
-    styles = {"low_mu": "-", "high_mu": "--"}
-    for group, rows in deficit.items():
-        for regime, option in [("below", "--max-delta-phi"), ("above", "--min-delta-phi")]:
-            chosen = [r for r in rows if (r[0] <= DEFICIT_CROSSOVER) == (regime == "below")]
-            key = f"{group}_{regime}_{DEFICIT_CROSSOVER:g}"
-            span = (min(r[0] for r in chosen), max(r[0] for r in chosen)) if chosen else (math.nan, math.nan)
-            results["deficit"][key] = {"rows": len(chosen), "n": math.nan, "n_err": math.nan,
-                                       "delta_phi_range": span}
-            # An exponent needs a range: at least 4 rows over a factor 1.5 in delta phi.
-            if len(chosen) < 4 or span[1] < 1.5 * span[0]:
-                problems.add(f"contact deficit {key}: {len(chosen)} rows over delta phi {span[0]:.3g}-{span[1]:.3g}, "
-                             "too few or too narrow for an exponent")
+    results["deficit"] = deficit_exponents(fit, problems, deficit, "", ax)
+    # The same with Z counted within h_min, which does not drift with k_n as the touching count
+    # does (docs/speed-accuracy.md): Z_J within h_min extrapolated where it was (mu <= 0.75), from
+    # Eq. 2 with that count's q elsewhere.
+    within_chain = results.get("within_gap_min")
+    if within_chain:
+        q_within = within_chain["q"][0]
+        deficit_within = {"low_mu": [], "high_mu": []}
+        for mu in mus:
+            e = results["mu"][f"{mu:g}"]
+            if f"{mu:g}" in within_chain["mu"]:
+                z_j = within_chain["mu"][f"{mu:g}"]["Z_J"]
+            elif q_within == q_within and e["phi_J"] == e["phi_J"]:
+                z_j = 2.0 * q_within * e["phi_J"] / (1.0 - e["phi_J"])
+            else:
                 continue
-            result = fit("contact-deficit", f"contact_deficit_{key}", ["delta_phi", "delta_Z", "err"], chosen,
-                         option, DEFICIT_CROSSOVER)
-            n, n_err = value(result, "n")
-            results["deficit"][key].update({"n": n, "n_err": n_err})
-            if result:
-                pre = value(result, "prefactor")[0]
-                x = np.array(sorted(r[0] for r in chosen))
-                ax.plot(x, pre * x**n, styles[group], color="k", lw=1,
-                        label=f"{group.replace('_', ' ')}, {regime} {DEFICIT_CROSSOVER:g}: n = {n:.2f}")
+            if not all(p["Z_within_gap_min"] == p["Z_within_gap_min"] for p in series[mu]):
+                continue
+            deficit_within["low_mu" if mu <= 0.06 else "high_mu"].extend(
+                (e["phi_J"] - p["phi"], z_j - p["Z_within_gap_min"], p["Z_within_gap_min_err"]) for p in series[mu]
+                if e["phi_J"] - p["phi"] > 0 and z_j - p["Z_within_gap_min"] > 0)
+        results["deficit_within_gap_min"] = deficit_exponents(fit, problems, deficit_within, "within_gap_min_", None)
     ax.set(xscale="log", yscale="log", xlabel="phi_J - phi", ylabel="Z_J - Z",
            title="Fig. 3: contact number deficit")
     ax.legend(fontsize=6)
@@ -875,11 +903,12 @@ def write_tables(out, results):
             if name in chain.get("q", {}):
                 lines.append(f"| q (Eq. 2), near-jamming phi_J, Z {label} | {fmt(tuple(chain['q'][name]), 4)} | "
                              f"{PAPER['q']} |")
-    for key, d in results["deficit"].items():
-        paper = PAPER["n_low"] if "below" in key else PAPER["n_high"]
-        lo, hi = d["delta_phi_range"]
-        lines.append(f"| n, {key.replace('_', ' ')} ({d['rows']} rows, delta phi {lo:.3g}-{hi:.3g}) | "
-                     f"{fmt((d['n'], d['n_err']))} | ~{paper} |")
+    for deficits, count in ((results["deficit"], ""), (results.get("deficit_within_gap_min", {}), ", Z within h_min")):
+        for key, d in deficits.items():
+            paper = PAPER["n_low"] if "below" in key else PAPER["n_high"]
+            lo, hi = d["delta_phi_range"]
+            lines.append(f"| n{count}, {key.replace('_', ' ')} ({d['rows']} rows, delta phi {lo:.3g}-{hi:.3g}) | "
+                         f"{fmt((d['n'], d['n_err']))} | ~{paper} |")
     for key in ("alpha_low_mu_fit", "alpha_high_mu_fit"):
         if key in results["clm"]:
             lines.append(f"| alpha (Eq. 4, {key.split('_')[1]}-mu P(theta)) | {fmt(tuple(results['clm'][key]))} | "

@@ -6,7 +6,7 @@
 # overlap of 1e-4 d_s, base.yaml), 6 friction coefficients x 8-9 volume fractions from about
 # phi_J(mu) - 0.1 (Fig. 3's second regime) up to within ~0.005 of the hard-sphere phi_J(mu)
 # that the convergence study found (docs/speed-accuracy.md, "The hard-sphere limit"), and the
-# critical load model scan (Figs. 4b,c): 76 points. Measured: see docs/reproduction.md.
+# critical load model scan (Figs. 4b,c): 78 points. Measured: see docs/reproduction.md.
 base: base.yaml
 output: results
 grid:
@@ -34,3 +34,6 @@ grid:
   # at 0.643 the stiffness rule ran into its bound (jammed or nearly, for 500 rigid spheres; left
   # out of the fits), which left two flowing points within 0.011 of phi_J = 0.645.
   - {forces.contact.friction: [1.0e-4], volume_fraction: [0.638]}
+  # Appended after the full set (76 points): the frictionless series had only three points
+  # beyond delta phi = 0.06, too few for Fig. 3's second exponent; two more far from jamming.
+  - {forces.contact.friction: [1.0e-4], volume_fraction: [0.49, 0.46]}
