@@ -462,12 +462,27 @@ def analyse(args):
         lines += inertia_table(rows, inertia, report)
     presets = [p for p in rows if p["part"] == "presets"]
     if presets:
+        limits = {(g["mu"], g["phi"]): g["limits"] for g in report["groups"] if g["part"] == "stiffness"}
+        # Where the inertia part has a stiff run with damped contacts (its lowest St at k_n 1e8), that
+        # run is the reference: the St 0.04 ladder's frictional drift is the bounce of its contacts,
+        # and its extrapolated "limit" is no limit.
+        damped = {}
+        for p in rows:
+            if p["part"] == "inertia" and p["stiffness"] == 1e8:
+                density = float(p["entry"]["set"].get("particles.density", 0.04))
+                if (p["mu"], p["phi"]) not in damped or density < damped[(p["mu"], p["phi"])][0]:
+                    damped[(p["mu"], p["phi"])] = (density, p)
+        notes = []
+        for key in sorted({(p["mu"], p["phi"]) for p in presets} & set(damped)):
+            density, p = damped[key]
+            limits[key] = {q: {"limit": p[q], "limit_err": p.get(q + "_err", 0.0)} for q in ("eta_s", "Z", "theta_second_moment")}
+            notes.append(f"At mu = {key[0]:g}, phi = {key[1]:g} the reference is the inertia part's run at St {density:g}, "
+                         "k_n 1e8 (contacts damped), not the St 0.04 ladder's extrapolation.")
         lines += ["## The presets near jamming, against the limit of the stiffness part", "",
                   "Each preset as a user gets it (stiffness auto at its target overlap, no dashpot); the error "
-                  "is against the limit above with the combined error of the run and the limit.", "",
+                  "is against the limit above with the combined error of the run and the limit. " + " ".join(notes), "",
                   "| mu | phi | preset | k_n held | mean overlap | eta_s | error | Z | error | <theta^2> | error | "
                   "beta | wall s |", "|---" * 13 + "|"]
-        limits = {(g["mu"], g["phi"]): g["limits"] for g in report["groups"] if g["part"] == "stiffness"}
         order = {"fast": 0, "balanced": 1, "accurate": 2}
         report["presets"] = []
         for p in sorted(presets, key=lambda p: (p["mu"], order.get(p["entry"]["set"].get("accuracy"), 9))):

@@ -41,3 +41,19 @@ points:
     accuracy: balanced
   summary: point-0004.summary.yaml
   data: point-0004.json
+- name: point-0006
+  status: complete
+  set:
+    forces.contact.friction: 10.0
+    volume_fraction: 0.55
+    accuracy: fast
+  summary: point-0006.summary.yaml
+  data: point-0006.json
+- name: point-0007
+  status: complete
+  set:
+    forces.contact.friction: 10.0
+    volume_fraction: 0.55
+    accuracy: balanced
+  summary: point-0007.summary.yaml
+  data: point-0007.json
