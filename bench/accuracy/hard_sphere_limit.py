@@ -26,7 +26,8 @@ warm-up, 6 averaged), with a fixed k_n:
   knobs      at mu = 1e-4, phi 0.63 and mu = 0.5, phi 0.575, k_n = 1e7: gap_min 3e-3 and 3e-2
              (against 1e-2), lubrication `normal` (against `full`), St 0.01 (against 0.04).
   presets    `fast`, `balanced` and `accurate` at the three nearest points (their errors near
-             jamming against the extrapolated limit).
+             jamming against the extrapolated limit, or where the inertia part has one, against
+             its stiff run with damped contacts).
   inertia    mu = 10, phi 0.50 at k_n = 1e6 and 1e8 with St 0.0025 and 0.01 (against 0.04), and
              phi 0.55 with St 0.0025, averaged over strain 1-3:
              whether the frictional drift with k_n is the bounce of stiff, less damped contacts.
