@@ -302,7 +302,6 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
     settings.smallest_stiffness = rule.real("smallest");
     settings.largest_stiffness = rule.real("largest");
     options.stiffness_rule = settings;
-    // The auto step at another k_n: the same time scales with the contact time of that k_n.
     // The same time scales with the contact time of another k_n, and the auto step they give.
     const auto scales_at = [scales_in](double stiffness) {
       TimescaleInputs inputs = scales_in;
