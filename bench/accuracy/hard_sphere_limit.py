@@ -91,6 +91,9 @@ BASE = BASE_FIRST.replace(
     "bins: 60, theta_max: 6.0}\n  - {type: force_distribution, name: force_distribution_contact",
     "bins: 60, theta_max: 6.0, run_normalised: true}\n  - {type: force_distribution, name: force_distribution_contact")
 
+# The scenes' particle density, i.e. their Stokes number at gdot = eta_f = d_s = 1, where a point
+# does not set its own.
+BASE_DENSITY = float(yaml.safe_load(BASE)["particles"]["density"])
 NEAREST = [(1e-4, 0.63), (0.5, 0.575), (10.0, 0.55)]
 PARTS = {
     "stiffness": [
@@ -205,6 +208,7 @@ def read_data():
                                   for k, v in s.items()
                                   if k not in ("forces.contact.friction", "volume_fraction", "forces.contact.stiffness"))
             p["stiffness"] = float(s.get("forces.contact.stiffness", p["stiffness"]))
+            p["density"] = float(s.get("particles.density", BASE_DENSITY))
             p["Z_without_rattlers"], p["Z_without_rattlers_err"] = paper_figures.summary_figure(
                 summary, "coordination.Z_without_rattlers")
             # Absent from the stiffness part's summaries (it was run before the observer had it): nan.
@@ -470,9 +474,8 @@ def analyse(args):
         damped = {}
         for p in rows:
             if p["part"] == "inertia" and p["stiffness"] == 1e8:
-                density = float(p["entry"]["set"].get("particles.density", 0.04))
-                if (p["mu"], p["phi"]) not in damped or density < damped[(p["mu"], p["phi"])][0]:
-                    damped[(p["mu"], p["phi"])] = (density, p)
+                if (p["mu"], p["phi"]) not in damped or p["density"] < damped[(p["mu"], p["phi"])][0]:
+                    damped[(p["mu"], p["phi"])] = (p["density"], p)
         notes = []
         for key in sorted({(p["mu"], p["phi"]) for p in presets} & set(damped)):
             density, p = damped[key]
@@ -547,8 +550,7 @@ def inertia_table(rows, inertia, report):
         by_st = {}
         for p in rows:
             if p["mu"] == mu and p["phi"] == phi and p["stiffness"] in (1e6, 1e8) and p["part"] in ("inertia", "stiffness"):
-                density = float((p["entry"]["set"] or {}).get("particles.density", 0.04))
-                by_st.setdefault(density, {})[p["stiffness"]] = p
+                by_st.setdefault(p["density"], {})[p["stiffness"]] = p
         for density in sorted(by_st):
             runs = by_st[density]
             for k in sorted(runs):
