@@ -193,7 +193,7 @@ int run_command_line(const std::vector<std::string>& arguments, std::ostream& ou
       return arguments.empty() ? exit_bad_input : exit_ok;
     }
     if (arguments[0] == "--version" || arguments[0] == "-V") {
-      out << "thicket " << THICKET_VERSION << " (git " << THICKET_GIT_COMMIT << ", plugin ABI "
+      out << "thicket " << THICKET_VERSION << " (git " << thicket::git_commit() << ", plugin ABI "
           << THICKET_PLUGIN_ABI << ")\n";
       return exit_ok;
     }

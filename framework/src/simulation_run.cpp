@@ -97,7 +97,7 @@ RunReport SimulationRun::execute(ProgressReporter* progress) {
   root.set_attribute("format", std::string_view("thicket-run"));
   root.set_attribute("format_version", std::int64_t{1});
   root.set_attribute("thicket_version", std::string_view(THICKET_VERSION));
-  root.set_attribute("git_commit", std::string_view(THICKET_GIT_COMMIT));
+  root.set_attribute("git_commit", std::string_view(thicket::git_commit()));
   root.set_attribute("seed", static_cast<std::int64_t>(seed_));
   root.set_attribute("status", std::string_view("running"));
   root.write_text("scene", scene_.resolved_yaml);

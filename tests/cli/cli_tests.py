@@ -326,7 +326,13 @@ def list_explains_every_key(ctx):
 def version_and_help(ctx):
     with open(os.path.join(ctx.source, "CMakeLists.txt")) as f:
         version = re.search(r"project\(thicket VERSION ([0-9.]+)", f.read()).group(1)
-    check(version in ctx.run("--version").stdout, "version missing")
+    printed = ctx.run("--version").stdout
+    check(version in printed, "version missing")
+    # The commit is stamped at build time, so it is the source tree's HEAD even when commits were
+    # made after the build tree was configured (it once kept the commit of the configure step).
+    head = subprocess.run(["git", "-C", ctx.source, "rev-parse", "HEAD"], capture_output=True, text=True)
+    if head.returncode == 0:
+        check(f"(git {head.stdout.strip()}" in printed, f"--version says {printed.strip()!r}, HEAD is {head.stdout.strip()}")
     text = ctx.run("--help").stdout
     for word in ("run", "validate", "list", "--set", "--summary"):
         check(word in text, f"help lacks {word}")
