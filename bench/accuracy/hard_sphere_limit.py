@@ -30,7 +30,9 @@ warm-up, 6 averaged), with a fixed k_n:
              its stiff run with damped contacts).
   inertia    mu = 10, phi 0.50 at k_n = 1e6 and 1e8 with St 0.0025 and 0.01 (against 0.04), and
              phi 0.55 with St 0.0025, averaged over strain 1-3:
-             whether the frictional drift with k_n is the bounce of stiff, less damped contacts.
+             whether the frictional drift with k_n is the bounce of stiff, less damped contacts;
+             and mu = 10, phi 0.50 and 0.55 at St 0.04, k_n 1e8 with a critical dashpot on every
+             pair (`restitution: 0`): whether damping the normal motion alone does the same.
 The limit k_n -> infinity of each quantity, per (mu, phi), is its stiffest run plus the tail its
 last change implies if Q = Q_inf + A delta^p goes on (delta the mean overlap; p fitted jointly
 over every (mu, phi) of the quantity with scipy, weighted by the blocked standard errors), with
@@ -141,6 +143,13 @@ PARTS = {
     ] + [
         {"forces.contact.friction": [10.0], "volume_fraction": [0.55], "particles.density": [0.0025],
          "forces.contact.stiffness": [1.0e6, 1.0e8], "run.strain": [3.0]}
+    ] + [
+        # Appended after St 0.0025 had answered: whether a critical dashpot on every pair
+        # (restitution 0) at St 0.04 gives the same damped limit as lowering St 16x, at a
+        # fraction of the steps (the dashpot's rate enters the step like the lubrication's).
+        # Run with thicket f8219cd (the step rule that sums the two damping rates).
+        {"forces.contact.friction": [10.0], "volume_fraction": [0.50, 0.55], "forces.contact.restitution": [0.0],
+         "forces.contact.stiffness": [1.0e8], "run.strain": [3.0]}
     ],
     # The presets as a user gets them (stiffness auto at their target overlaps, no dashpot) at the
     # nearest points, against the limit of the stiffness part.
@@ -549,7 +558,8 @@ def inertia_table(rows, inertia, report):
     for mu, phi in sorted({(p["mu"], p["phi"]) for p in inertia}):
         by_st = {}
         for p in rows:
-            if p["mu"] == mu and p["phi"] == phi and p["stiffness"] in (1e6, 1e8) and p["part"] in ("inertia", "stiffness"):
+            if (p["mu"] == mu and p["phi"] == phi and p["stiffness"] in (1e6, 1e8) and p["part"] in ("inertia", "stiffness")
+                    and not has_dashpot(p)):
                 by_st.setdefault(p["density"], {})[p["stiffness"]] = p
         for density in sorted(by_st):
             runs = by_st[density]
@@ -576,7 +586,51 @@ def inertia_table(rows, inertia, report):
                 record["eta_s_change"] = (ratio - 1.0, change_err)
                 record["Z_change"] = (dz, dz_err)
             report["inertia"].append(record)
+    lines += dashpot_table(rows, inertia, report)
     return lines + [""]
+
+
+def has_dashpot(point):
+    return "forces.contact.restitution" in (point["entry"]["set"] or {})
+
+
+def dashpot_table(rows, inertia, report):
+    """A critical dashpot on every pair (restitution 0) at St 0.04 beside the undamped runs at
+    St 0.04 and at the lowest St, all at k_n 1e8: whether damping the normal motion alone gives
+    the low-St limit."""
+    dashpot = [p for p in inertia if has_dashpot(p)]
+    if not dashpot:
+        return []
+    lines = ["", "### A critical contact dashpot instead of a lower St (k_n 1e8)", "",
+             "restitution 0: gamma_n = 2 sqrt(m_eff k_n) on every pair, on top of the lubrication in overlap, "
+             "at St 0.04; against the undamped runs at St 0.04 and at St 0.0025 (the inertia part above). "
+             "The change is against the St 0.0025 run, with the combined error.", "",
+             "| mu | phi | run | eta_s | change | Z | Z_within_gap_min | <theta^2> | steps | wall s |",
+             "|---" * 10 + "|"]
+    report["dashpot"] = []
+    for q in sorted(dashpot, key=lambda p: (p["mu"], p["phi"])):
+        mu, phi = q["mu"], q["phi"]
+        same = [p for p in rows if p["mu"] == mu and p["phi"] == phi and p["stiffness"] == 1e8 and not has_dashpot(p)
+                and p["part"] in ("inertia", "stiffness")]
+        reference = min(same, key=lambda p: p["density"], default=None)
+        undamped = [p for p in same if p["density"] == q["density"]]
+        record = {"mu": mu, "phi": phi, "eta_s": (q["eta_s"], q["eta_s_err"]), "Z": (q["Z"], q["Z_err"])}
+        for label, p in ([("St 0.04, undamped", undamped[0])] if undamped else []) + \
+                [("St 0.04, restitution 0", q)] + ([(f"St {reference['density']:g}, undamped", reference)] if reference else []):
+            change = ""
+            if reference is not None and p is not reference:
+                ratio = p["eta_s"] / reference["eta_s"]
+                err = ratio * math.hypot(p["eta_s_err"] / p["eta_s"], reference["eta_s_err"] / reference["eta_s"])
+                change = f"{100 * (ratio - 1):+.3g} ± {100 * err:.2g}%"
+                if p is q:
+                    record["eta_s_change_against_low_St"] = (ratio - 1.0, err)
+            lines.append(f"| {mu:g} | {phi:g} | {label} | {paper_figures.fmt((p['eta_s'], p['eta_s_err']))} | {change} | "
+                         f"{paper_figures.fmt((p['Z'], p['Z_err']), 4)} | "
+                         f"{paper_figures.fmt((p['Z_within_gap_min'], p['Z_within_gap_min_err']), 4)} | "
+                         f"{paper_figures.fmt((p['theta_second_moment'], p['theta_second_moment_err']), 4)} | "
+                         f"{p['steps']:.3g} | {p['wall_seconds']:.0f} |")
+        report["dashpot"].append(record)
+    return lines
 
 
 def main():

@@ -61,3 +61,23 @@ points:
     run.strain: 3.0
   summary: point-0005.summary.yaml
   data: point-0005.json
+- name: point-0006
+  status: complete
+  set:
+    forces.contact.friction: 10.0
+    volume_fraction: 0.5
+    forces.contact.restitution: 0.0
+    forces.contact.stiffness: 100000000.0
+    run.strain: 3.0
+  summary: point-0006.summary.yaml
+  data: point-0006.json
+- name: point-0007
+  status: complete
+  set:
+    forces.contact.friction: 10.0
+    volume_fraction: 0.55
+    forces.contact.restitution: 0.0
+    forces.contact.stiffness: 100000000.0
+    run.strain: 3.0
+  summary: point-0007.summary.yaml
+  data: point-0007.json
