@@ -267,9 +267,20 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
   // The facts of the step: the time scales, the step, its rule and its limit. With
   // `stiffness: auto` they are written again at the k_n the rule holds (DemModule::facts).
   const auto step_facts = [safety = integrator.real("safety"), adaptive, adaptive_settings](
-                              const std::vector<Timescale>& model_scales, const TimestepChoice& chosen) {
+                              const TimescaleInputs& inputs, const std::vector<Timescale>& model_scales,
+                              const TimestepChoice& chosen) {
     std::vector<std::pair<std::string, std::string>> out;
     for (const Timescale& scale : model_scales) out.emplace_back(scale.key, number(scale.value) + " (" + scale.name + ")");
+    if (const std::optional<OverlapDamping> damping = overlap_damping(inputs)) {
+      // Said because nothing else shows it: at a fixed Stokes number a stiffer k_n makes the
+      // contacts bounce, and frictional flows then leave the overdamped limit.
+      out.emplace_back("contact_damping",
+                       "damping ratio " + number(damping->damping_ratio) + ", restitution " +
+                           number(damping->restitution) +
+                           " (two small spheres in overlap, damped by the lubrication at h_min, a contact dashpot "
+                           "and the drag, as the scene has them; below about 0.5 stiff frictional contacts bounce "
+                           "and the flow is not the overdamped one: docs/speed-accuracy.md, \"Inertia\")");
+    }
     out.emplace_back("timestep", number(chosen.timestep));
     out.emplace_back("timestep_rule",
                      chosen.automatic ? "auto: safety " + number(safety) + " x " + number(chosen.limiting_fraction) +
@@ -287,7 +298,7 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
     }
     return out;
   };
-  for (auto& fact : step_facts(scales, choice)) facts.push_back(std::move(fact));
+  for (auto& fact : step_facts(scales_in, scales, choice)) facts.push_back(std::move(fact));
 
   DemOptions options;
   if (forces.has("contact") && forces.section("contact").is_auto("stiffness")) {
@@ -303,17 +314,18 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
     settings.largest_stiffness = rule.real("largest");
     options.stiffness_rule = settings;
     // The same time scales with the contact time of another k_n, and the auto step they give.
-    const auto scales_at = [scales_in](double stiffness) {
+    const auto inputs_at = [scales_in](double stiffness) {
       TimescaleInputs inputs = scales_in;
       inputs.contact_stiffness = stiffness;
-      return model_timescales(inputs);
+      return inputs;
     };
-    options.timestep_for_stiffness = [scales_at, safety = integrator.real("safety")](double stiffness) {
-      return choose_timestep(scales_at(stiffness), std::nullopt, safety).timestep;
+    options.timestep_for_stiffness = [inputs_at, safety = integrator.real("safety")](double stiffness) {
+      return choose_timestep(model_timescales(inputs_at(stiffness)), std::nullopt, safety).timestep;
     };
-    options.step_facts_for_stiffness = [scales_at, safety = integrator.real("safety"), step_facts](double stiffness) {
-      const std::vector<Timescale> at_stiffness = scales_at(stiffness);
-      return step_facts(at_stiffness, choose_timestep(at_stiffness, std::nullopt, safety));
+    options.step_facts_for_stiffness = [inputs_at, safety = integrator.real("safety"), step_facts](double stiffness) {
+      const TimescaleInputs inputs = inputs_at(stiffness);
+      const std::vector<Timescale> at_stiffness = model_timescales(inputs);
+      return step_facts(inputs, at_stiffness, choose_timestep(at_stiffness, std::nullopt, safety));
     };
   }
   Vec3 final_box_size = initial.box_size;

@@ -81,6 +81,25 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
   return scales;
 }
 
+std::optional<OverlapDamping> overlap_damping(const TimescaleInputs& inputs) {
+  if (!inputs.contact_stiffness) return std::nullopt;
+  const double mass = inputs.smallest_mass;
+  const double m_eff = 0.5 * mass;
+  double gamma = pair_dashpot(inputs.contact_damping, inputs.contact_damping_ratio, *inputs.contact_stiffness, m_eff);
+  if (inputs.drag_viscosity) {
+    gamma += m_eff * 3.0 * std::numbers::pi * *inputs.drag_viscosity * inputs.smallest_diameter / mass;
+  }
+  if (inputs.lubrication) {
+    const SphereSpecies smallest{0.5 * inputs.smallest_diameter, mass};
+    gamma += m_eff / viscous_time(smallest, smallest, *inputs.lubrication);
+  }
+  OverlapDamping damping;
+  damping.damping_ratio = gamma / (2.0 * std::sqrt(m_eff * *inputs.contact_stiffness));
+  const double zeta = damping.damping_ratio;
+  damping.restitution = zeta < 1.0 ? std::exp(-std::numbers::pi * zeta / std::sqrt(1.0 - zeta * zeta)) : 0.0;
+  return damping;
+}
+
 TimestepChoice choose_timestep(const std::vector<Timescale>& scales, std::optional<double> fixed, double safety) {
   if (scales.empty()) throw std::invalid_argument("choose_timestep: no time scale");
   if (!(safety > 0.0)) throw std::invalid_argument("choose_timestep: safety must be positive");

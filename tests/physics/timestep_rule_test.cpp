@@ -170,5 +170,49 @@ TEST(TimestepRule, LubricationWithoutTheSpeciesIsAProgrammingError) {
   EXPECT_THROW((void)model_timescales(inputs), std::invalid_argument);
 }
 
+// The damping of a contact in overlap, against hand-computed values. Two spheres d = 1,
+// rho = 0.04 (St 0.04 at gdot = eta_f = 1): m = 0.04 pi/6 = 0.0209440, m_eff = 0.0104720.
+TEST(OverlapDamping, TheLubricationAtHMinAloneGivesADampingRatioThatFallsAsOneOverRootK) {
+  TimescaleInputs inputs;
+  inputs.smallest_mass = 0.04 * std::numbers::pi / 6.0;
+  inputs.smallest_diameter = 1.0;
+  inputs.contact_stiffness = 1e8;
+  // `normal` lubrication at gap_min 0.01: h_min = 0.005, S = 6 pi (a a/(a + a))^2/h_min
+  // = 6 pi 0.0625/0.005 = 235.619; 2 sqrt(m_eff k_n) = 2 sqrt(1.04720e6) = 2046.6:
+  // zeta = 0.115124, e = exp(-pi 0.115124/sqrt(1 - 0.115124^2)) = 0.6948.
+  inputs.lubrication = LubricationTimescaleInputs{1.0, 0.01, false};
+  inputs.species = {SphereSpecies{0.5, inputs.smallest_mass}};
+  const auto stiff = overlap_damping(inputs);
+  ASSERT_TRUE(stiff.has_value());
+  EXPECT_NEAR(stiff->damping_ratio, 0.115124, 1e-5);
+  EXPECT_NEAR(stiff->restitution, 0.6948, 1e-4);
+  // 100x softer: 10x the damping ratio, overdamped, no rebound.
+  inputs.contact_stiffness = 1e6;
+  const auto soft = overlap_damping(inputs);
+  ASSERT_TRUE(soft.has_value());
+  EXPECT_NEAR(soft->damping_ratio, 1.15124, 1e-4);
+  EXPECT_EQ(soft->restitution, 0.0);
+}
+
+TEST(OverlapDamping, ADashpotOfRestitutionEGivesEBackAndDragAddsItsRate) {
+  TimescaleInputs inputs;
+  inputs.smallest_mass = 0.04 * std::numbers::pi / 6.0;
+  inputs.smallest_diameter = 1.0;
+  inputs.contact_stiffness = 1e6;
+  // restitution 0.5: zeta = -ln 0.5/sqrt(pi^2 + ln^2 0.5) = 0.215454 (docs/physics.md).
+  inputs.contact_damping_ratio = 0.215454;
+  const auto dashpot = overlap_damping(inputs);
+  ASSERT_TRUE(dashpot.has_value());
+  EXPECT_NEAR(dashpot->restitution, 0.5, 1e-5);
+  // Drag at eta_f = 1 slows the relative velocity at 1/tau_drag = 3 pi d/m = 450.0: it adds
+  // 450.0/(2 sqrt(k_n/m_eff)) = 450.0/(2 x 9772.0) = 0.023025 to zeta.
+  inputs.drag_viscosity = 1.0;
+  const auto with_drag = overlap_damping(inputs);
+  ASSERT_TRUE(with_drag.has_value());
+  EXPECT_NEAR(with_drag->damping_ratio - dashpot->damping_ratio, 0.023025, 1e-5);
+  inputs.contact_stiffness.reset();
+  EXPECT_FALSE(overlap_damping(inputs).has_value());
+}
+
 }  // namespace
 }  // namespace thicket::physics

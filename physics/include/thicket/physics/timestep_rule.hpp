@@ -59,6 +59,20 @@ struct TimescaleInputs {
 // With none of these (no forces) the flow time 1/gdot (or 1) with auto 1e-3 and no limit.
 [[nodiscard]] std::vector<Timescale> model_timescales(const TimescaleInputs& inputs);
 
+// How damped a contact between two spheres of the smallest size is while they overlap
+// (docs/physics.md, "Normal force", "Why it matters"): the pair's relative motion is the
+// oscillator m_eff x'' + gamma x' + k_n x = 0 with gamma = S(h_min) (the lubrication's normal
+// resistance at h_min, if lubrication is on) + gamma_n (the contact dashpot, if any) + m_eff/tau_drag
+// (Stokes drag slows each sphere at 1/tau_drag, and so their relative motion), so
+// zeta = gamma/(2 sqrt(m_eff k_n)) and the restitution is exp(-pi zeta/sqrt(1 - zeta^2)), 0 from
+// zeta = 1. S(h_min) is fixed while k_n grows, so zeta falls as 1/sqrt(St k_n): stiff contacts
+// bounce. Empty without a contact term.
+struct OverlapDamping {
+  double damping_ratio = 0.0;  // zeta
+  double restitution = 0.0;    // e of a head-on collision at that zeta
+};
+[[nodiscard]] std::optional<OverlapDamping> overlap_damping(const TimescaleInputs& inputs);
+
 struct TimestepChoice {
   double timestep = 0.0;
   bool automatic = false;
