@@ -1,0 +1,16 @@
+# Inertia near jamming with friction (docs/reproduction.md, "phi_J with friction"): the
+# frictional near-jamming points of sweep.yaml at a 16x lower Stokes number (particles.density
+# 0.0025 against 0.04). base.yaml's stiffness rule holds k_n at 2e7-1e8 there, where at St 0.04
+# a contact, damped only by the lubrication's fixed dashpot in overlap, rebounds with e up to
+# 0.6; at St 0.0025 its damping ratio is 4x higher (docs/speed-accuracy.md, "Inertia"). A
+# critical dashpot on the normal alone (restitution 0) does not do the same at mu = 10 (same
+# document). Averaged over strain 1-4 (3 units, half of sweep.yaml's 6), since each point takes
+# about 4x the steps.
+#   thicket sweep configs/paper-small/low-stokes.yaml --jobs 2     # ~10 min per point, one thread
+base: base.yaml
+output: results-low-stokes
+grid:
+  - {particles.density: [0.0025], run.strain: [4.0], forces.contact.friction: [10.0],
+     volume_fraction: [0.53, 0.54, 0.545, 0.55, 0.555]}
+  - {particles.density: [0.0025], run.strain: [4.0], forces.contact.friction: [0.5],
+     volume_fraction: [0.56, 0.57, 0.575, 0.58, 0.585]}
