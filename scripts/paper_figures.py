@@ -2,7 +2,7 @@
 """Figs. 1a, 1b, 2 (with inset), 3, 4a-c and Table 1 of the seed paper from sweep outputs.
 
   /usr/bin/python3 scripts/paper_figures.py SWEEP_INDEX [SWEEP_INDEX ...] [-o FOLDER] [--thicket BIN]
-                                           [--export DATA_FOLDER]
+                                           [--instead SWEEP_INDEX ...] [--export DATA_FOLDER]
 
 SWEEP_INDEX is the index.yaml of a `thicket sweep` (e.g. configs/paper-small/results/index.yaml).
 Only the sweep's outputs are read: each complete point's HDF5 file (its resolved /scene says what
@@ -14,6 +14,9 @@ With --export the points are also written as data that outlives the HDF5 files (
 summary and a JSON file of its P(theta) means; DATA_FOLDER/index.yaml lists them), and
 DATA_FOLDER/index.yaml is itself an index this script reads: docs/reproduction/data/ holds the
 committed sets. Points the stiffness rule found jammed are left out of the fits and named.
+With --instead the points of those indexes take the place of the points of the same friction,
+volume fraction and critical load (e.g. the near-jamming points rerun at a lower Stokes number,
+configs/paper-small/low-stokes.yaml); the tables name them.
 
 Every fit is made by `thicket fit` (the project's C++ fits, docs/fits.md), on CSV files this
 script writes into FOLDER/fits/; a fit that fails is reported in the tables, not hidden.
@@ -198,6 +201,23 @@ def read_sweeps(indexes, problems):
     return points
 
 
+def replace_points(points, replacements):
+    """points with each of replacements in the place of the points of the same (mu, phi,
+    critical load) (marked, so that the tables say which)."""
+    def key(p):
+        return (p["mu"], p["phi"], p["critical_load"])
+    instead = {}
+    for r in replacements:
+        if key(r) in instead:
+            raise SystemExit(f"paper_figures: --instead has two points at mu = {r['mu']:g}, phi = {r['phi']:g}")
+        instead[key(r)] = r
+    kept = [p for p in points if key(p) not in instead]
+    for r in replacements:
+        r["replaces"] = any(key(p) == key(r) for p in points)
+        r["from_instead"] = True
+    return kept + replacements
+
+
 def export_data(points, folder):
     """The points as data that outlives the HDF5 files: FOLDER/index.yaml, each point's summary
     and a JSON file of what the figures read from its HDF5 file (what the point is, its P(theta)
@@ -348,6 +368,10 @@ def main():
     parser.add_argument("indexes", nargs="+", metavar="SWEEP_INDEX")
     parser.add_argument("-o", "--output", help="folder of the figures and tables (default: figures/ beside the index)")
     parser.add_argument("--thicket", help="the thicket binary (default: on PATH, else build/release/bin/thicket)")
+    parser.add_argument("--instead", nargs="+", default=[], metavar="SWEEP_INDEX",
+                        help="points of these indexes replace the points of the same friction, volume fraction "
+                             "and critical load in SWEEP_INDEX (e.g. the same points rerun at another Stokes number); "
+                             "a point with no counterpart is added")
     parser.add_argument("--export", metavar="FOLDER",
                         help="also write the points as data (summaries and P(theta) means, no HDF5) to FOLDER")
     args = parser.parse_args()
@@ -356,7 +380,7 @@ def main():
     thicket = args.thicket or shutil.which("thicket") or os.path.join(root, "build/release/bin/thicket")
     if not os.access(thicket, os.X_OK):
         raise SystemExit(f"paper_figures: no thicket binary at {thicket} (build it, or pass --thicket)")
-    for index in args.indexes:
+    for index in args.indexes + args.instead:
         if not os.path.isfile(index):
             raise SystemExit(f"paper_figures: {index}: no such sweep index")
     out = args.output or os.path.join(os.path.dirname(os.path.abspath(args.indexes[0])), "figures")
@@ -364,6 +388,8 @@ def main():
     problems = Problems()
     fit = Fitter(thicket, os.path.join(out, "fits"), problems)
     points = read_sweeps(args.indexes, problems)
+    if args.instead:
+        points = replace_points(points, read_sweeps(args.instead, problems))
     if args.export:
         export_data(points, args.export)
     jammed = [p for p in points if p["jammed"] or p["stiffness_at_bound"]]
@@ -384,7 +410,11 @@ def main():
     results = {"points": len(points), "particles": sorted({p["particles"] for p in points}), "mu": {},
                "jammed": [{"mu": p["mu"], "phi": p["phi"], "stiffness": p["stiffness"],
                            "why": "jammed" if p["jammed"] else "k_n at its bound, overlap off the target"}
-                          for p in jammed]}
+                          for p in jammed],
+               "instead": [{"mu": p["mu"], "phi": p["phi"], "index": os.path.join(os.path.basename(os.path.dirname(os.path.abspath(p["index"]))),
+                                                                         os.path.basename(p["index"])),
+                            "replaces": p["replaces"]}
+                           for p in points if p.get("from_instead")]}
 
     # Fig. 1a: Eq. 1 per mu.
     fig, ax = plt.subplots(figsize=(5, 4))
@@ -877,6 +907,15 @@ def write_tables(out, results):
                   "k_n) or not in the hard-sphere limit (k_n at the rule's bound, the overlap off its target): " +
                   ", ".join(f"mu = {j['mu']:g} at phi = {j['phi']:g} (k_n {j['stiffness']:.3g}: {j['why']})"
                             for j in results["jammed"]) + "."]
+    if results.get("instead"):
+        by_index = {}
+        for r in results["instead"]:
+            by_index.setdefault(r["index"], []).append(r)
+        for index, rows in by_index.items():
+            lines += ["", f"From {index} (--instead), in the place of the "
+                      "points of the same friction and volume fraction: " +
+                      ", ".join(f"mu = {r['mu']:g} at phi = {r['phi']:g}" + ("" if r["replaces"] else " (added)")
+                                for r in sorted(rows, key=lambda r: (r["mu"], r["phi"]))) + "."]
     lines += ["", "| quantity | thicket | paper |", "|---|---|---|"]
     mus = list(results["mu"].values())
     if mus:

@@ -25,13 +25,13 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
   if (inputs.contact_stiffness) {
     scales.push_back({"contact_time", "contact time t_c = pi sqrt(m_eff/k_n)",
                       std::numbers::pi * std::sqrt(m_eff / *inputs.contact_stiffness), 1.0 / 50.0, 1.0 / 10.0});
-    if (inputs.contact_damping > 0.0) {
-      scales.push_back({"dashpot_time", "dashpot time m_eff/gamma_n", m_eff / inputs.contact_damping, 0.1, 2.0});
-    }
-    if (inputs.contact_damping_ratio > 0.0) {
-      scales.push_back({"dashpot_time", "dashpot time m_eff/gamma_n = sqrt(m_eff/k_n)/(2 zeta)",
-                        m_eff / pair_dashpot(0.0, inputs.contact_damping_ratio, *inputs.contact_stiffness, m_eff),
-                        0.1, 2.0});
+    const double gamma =
+        pair_dashpot(inputs.contact_damping, inputs.contact_damping_ratio, *inputs.contact_stiffness, m_eff);
+    if (gamma > 0.0) {
+      scales.push_back({"dashpot_time",
+                        inputs.contact_damping_ratio > 0.0 ? "dashpot time m_eff/gamma_n = sqrt(m_eff/k_n)/(2 zeta)"
+                                                           : "dashpot time m_eff/gamma_n",
+                        m_eff / gamma, 0.1, 2.0});
     }
   }
   if (inputs.drag_viscosity) {
