@@ -41,6 +41,14 @@ points:
     accuracy: balanced
   summary: point-0004.summary.yaml
   data: point-0004.json
+- name: point-0005
+  status: complete
+  set:
+    forces.contact.friction: 0.5
+    volume_fraction: 0.575
+    accuracy: accurate
+  summary: point-0005.summary.yaml
+  data: point-0005.json
 - name: point-0006
   status: complete
   set:
@@ -57,3 +65,11 @@ points:
     accuracy: balanced
   summary: point-0007.summary.yaml
   data: point-0007.json
+- name: point-0008
+  status: complete
+  set:
+    forces.contact.friction: 10.0
+    volume_fraction: 0.55
+    accuracy: accurate
+  summary: point-0008.summary.yaml
+  data: point-0008.json
