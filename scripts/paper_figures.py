@@ -410,11 +410,14 @@ def main():
     results = {"points": len(points), "particles": sorted({p["particles"] for p in points}), "mu": {},
                "jammed": [{"mu": p["mu"], "phi": p["phi"], "stiffness": p["stiffness"],
                            "why": "jammed" if p["jammed"] else "k_n at its bound, overlap off the target"}
-                          for p in jammed],
-               "instead": [{"mu": p["mu"], "phi": p["phi"], "index": os.path.join(os.path.basename(os.path.dirname(os.path.abspath(p["index"]))),
-                                                                         os.path.basename(p["index"])),
-                            "replaces": p["replaces"]}
-                           for p in points if p.get("from_instead")]}
+                          for p in jammed]}
+    instead = [{"mu": p["mu"], "phi": p["phi"],
+                "index": os.path.join(os.path.basename(os.path.dirname(os.path.abspath(p["index"]))),
+                                      os.path.basename(p["index"])),
+                "replaces": p["replaces"]}
+               for p in points if p.get("from_instead")]
+    if instead:
+        results["instead"] = instead
 
     # Fig. 1a: Eq. 1 per mu.
     fig, ax = plt.subplots(figsize=(5, 4))
