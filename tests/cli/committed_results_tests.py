@@ -63,5 +63,21 @@ def reproduction_tables_are_what_its_data_makes(ctx):
                ["table1.md", "measurements.md", "measurements.json"])
 
 
+
+def low_stokes_tables_are_what_their_data_makes(ctx):
+    """docs/reproduction/low-stokes/ (the reproduction with its frictional near-jamming points at
+    St 0.0025, configs/paper-small/low-stokes.yaml) from the two committed data sets."""
+    data = os.path.join(ctx.source, "docs", "reproduction", "data")
+    instead = os.path.join(data, "paper-small-low-stokes", "index.yaml")
+    check(os.path.isfile(instead), f"{instead} is not committed")
+    redrawn = os.path.join(ctx.workdir, "low-stokes")
+    result = subprocess.run(["/usr/bin/python3", os.path.join(ctx.source, "scripts", "paper_figures.py"),
+                             os.path.join(data, "paper-small", "index.yaml"), "--instead", instead,
+                             "-o", redrawn, "--thicket", ctx.thicket], capture_output=True, text=True, timeout=280)
+    check(result.returncode in (0, 2), result.stdout + result.stderr)
+    same_files(os.path.join(ctx.source, "docs", "reproduction", "low-stokes"), redrawn,
+               ["table1.md", "measurements.md", "measurements.json"])
+
+
 if __name__ == "__main__":
     case_runner.main(globals(), Context)
