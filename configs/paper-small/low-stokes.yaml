@@ -15,7 +15,7 @@ grid:
   - {particles.density: [0.0025], run.strain: [4.0], forces.contact.friction: [0.5],
      volume_fraction: [0.56, 0.57, 0.575, 0.58, 0.585]}
   # Appended after the near points had answered (eta_s at mu = 10 up to 1.5x St 0.04's near
-  # jamming): the mid and far mu = 10 points too, since at phi 0.50 St 0.04 gave eta_s 12% above
+  # jamming): the mid and far mu = 10 points too, since at phi 0.50 and k_n 1e6 St 0.04 gave eta_s 12% above
   # St 0.0025 even with overdamped contacts (docs/speed-accuracy.md, "Inertia"), so that the
   # whole mu = 10 series is at one Stokes number.
   - {particles.density: [0.0025], run.strain: [4.0], forces.contact.friction: [10.0],
