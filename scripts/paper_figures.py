@@ -64,6 +64,7 @@ Z_J_WINDOW = 0.011        # the paper's extrapolation window phi_J - phi <= 0.01
 Z_J_MAX_MU = 0.75         # the paper does not extrapolate Z_J above mu = 0.75
 NEAR_FIT_WINDOW = 0.05     # Eq. 1 again over the points this close to the phi_J of the fit over all
 DEFICIT_CROSSOVER = 0.06  # Fig. 3: n ~ 1 below delta phi ~ 0.06, n ~ 0.3 above
+LOW_MU_MAX = 0.06         # Fig. 3's two friction groups: low mu up to this, high mu above
 
 
 class Problems:
@@ -203,7 +204,7 @@ def read_sweeps(indexes, problems):
 
 def replace_points(points, replacements):
     """points with each of replacements in the place of the points of the same (mu, phi,
-    critical load) (marked, so that the tables say which)."""
+    critical load), each marked with whether it replaced one (so that the tables say which)."""
     def key(p):
         return (p["mu"], p["phi"], p["critical_load"])
     instead = {}
@@ -211,11 +212,10 @@ def replace_points(points, replacements):
         if key(r) in instead:
             raise SystemExit(f"paper_figures: --instead has two points at mu = {r['mu']:g}, phi = {r['phi']:g}")
         instead[key(r)] = r
-    kept = [p for p in points if key(p) not in instead]
+    present = {key(p) for p in points}
     for r in replacements:
-        r["replaces"] = any(key(p) == key(r) for p in points)
-        r["from_instead"] = True
-    return kept + replacements
+        r["replaces"] = key(r) in present
+    return [p for p in points if key(p) not in instead] + replacements
 
 
 def export_data(points, folder):
@@ -415,7 +415,7 @@ def main():
                 "index": os.path.join(os.path.basename(os.path.dirname(os.path.abspath(p["index"]))),
                                       os.path.basename(p["index"])),
                 "replaces": p["replaces"]}
-               for p in points if p.get("from_instead")]
+               for p in points if "replaces" in p]
     if instead:
         results["instead"] = instead
 
@@ -580,7 +580,7 @@ def main():
             d = np.array(rows)
             ax.errorbar(d[:, 0], d[:, 1], yerr=d[:, 2], fmt="o" if e["Z_J_source"] != "Eq. 2" else "s",
                         color=colours[mu], ms=4, label=f"mu = {mu:g}")
-            deficit["low_mu" if mu <= 0.06 else "high_mu"].extend(rows)
+            deficit["low_mu" if mu <= LOW_MU_MAX else "high_mu"].extend(rows)
     results["deficit"] = deficit_exponents(fit, problems, deficit, "", ax)
     # The same with Z counted within h_min, which does not drift with k_n as the touching count
     # does (docs/speed-accuracy.md): Z_J within h_min extrapolated where it was (mu <= 0.75), from
@@ -599,7 +599,7 @@ def main():
                 continue
             if not all(p["Z_within_gap_min"] == p["Z_within_gap_min"] for p in series[mu]):
                 continue
-            deficit_within["low_mu" if mu <= 0.06 else "high_mu"].extend(
+            deficit_within["low_mu" if mu <= LOW_MU_MAX else "high_mu"].extend(
                 (e["phi_J"] - p["phi"], z_j - p["Z_within_gap_min"], p["Z_within_gap_min_err"]) for p in series[mu]
                 if e["phi_J"] - p["phi"] > 0 and z_j - p["Z_within_gap_min"] > 0)
         results["deficit_within_gap_min"] = deficit_exponents(fit, problems, deficit_within, "within_gap_min_", None)

@@ -19,6 +19,13 @@ double viscous_time(const SphereSpecies& first, const SphereSpecies& second,
          lubrication_resistance(model, lubrication.viscosity, first.radius, second.radius, gap_min).normal();
 }
 
+namespace {
+// tau_drag = m_s/(3 pi eta_f d_s): the time in which Stokes drag slows the smallest sphere.
+double drag_time(const TimescaleInputs& inputs) {
+  return inputs.smallest_mass / (3.0 * std::numbers::pi * *inputs.drag_viscosity * inputs.smallest_diameter);
+}
+}  // namespace
+
 std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
   std::vector<Timescale> scales;
   const double m_eff = 0.5 * inputs.smallest_mass;
@@ -35,9 +42,7 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
     }
   }
   if (inputs.drag_viscosity) {
-    scales.push_back({"drag_time", "drag time m/(3 pi eta_f d)",
-                      inputs.smallest_mass / (3.0 * std::numbers::pi * *inputs.drag_viscosity * inputs.smallest_diameter),
-                      0.1, 2.0});
+    scales.push_back({"drag_time", "drag time m/(3 pi eta_f d)", drag_time(inputs), 0.1, 2.0});
   }
   if (inputs.lubrication) {
     if (inputs.species.empty()) throw std::invalid_argument("model_timescales: lubrication needs the species");
@@ -83,14 +88,11 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
 
 std::optional<OverlapDamping> overlap_damping(const TimescaleInputs& inputs) {
   if (!inputs.contact_stiffness) return std::nullopt;
-  const double mass = inputs.smallest_mass;
-  const double m_eff = 0.5 * mass;
+  const double m_eff = 0.5 * inputs.smallest_mass;
   double gamma = pair_dashpot(inputs.contact_damping, inputs.contact_damping_ratio, *inputs.contact_stiffness, m_eff);
-  if (inputs.drag_viscosity) {
-    gamma += m_eff * 3.0 * std::numbers::pi * *inputs.drag_viscosity * inputs.smallest_diameter / mass;
-  }
+  if (inputs.drag_viscosity) gamma += m_eff / drag_time(inputs);
   if (inputs.lubrication) {
-    const SphereSpecies smallest{0.5 * inputs.smallest_diameter, mass};
+    const SphereSpecies smallest{0.5 * inputs.smallest_diameter, inputs.smallest_mass};
     gamma += m_eff / viscous_time(smallest, smallest, *inputs.lubrication);
   }
   OverlapDamping damping;

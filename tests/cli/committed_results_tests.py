@@ -52,30 +52,30 @@ def reproduction_tables_are_what_its_data_makes(ctx):
     """docs/reproduction/hard-sphere/ (the reduced reproduction in the hard-sphere limit) from
     docs/reproduction/data/paper-small/ (its points' summaries and P(theta) means), with the fits
     made by this build's `thicket fit`."""
-    data = os.path.join(ctx.source, "docs", "reproduction", "data", "paper-small", "index.yaml")
-    check(os.path.isfile(data), f"{data} is not committed")
-    redrawn = os.path.join(ctx.workdir, "reproduction")
-    result = subprocess.run(["/usr/bin/python3", os.path.join(ctx.source, "scripts", "paper_figures.py"), data,
-                             "-o", redrawn, "--thicket", ctx.thicket], capture_output=True, text=True, timeout=280)
-    # Exit 2: a fit could not be made (named in the tables); the tables are written all the same.
-    check(result.returncode in (0, 2), result.stdout + result.stderr)
-    same_files(os.path.join(ctx.source, "docs", "reproduction", "hard-sphere"), redrawn,
-               ["table1.md", "measurements.md", "measurements.json"])
-
+    redraw_reproduction(ctx, "hard-sphere", "paper-small")
 
 
 def low_stokes_tables_are_what_their_data_makes(ctx):
     """docs/reproduction/low-stokes/ (the reproduction with its frictional near-jamming points at
     St 0.0025, configs/paper-small/low-stokes.yaml) from the two committed data sets."""
-    data = os.path.join(ctx.source, "docs", "reproduction", "data")
-    instead = os.path.join(data, "paper-small-low-stokes", "index.yaml")
-    check(os.path.isfile(instead), f"{instead} is not committed")
-    redrawn = os.path.join(ctx.workdir, "low-stokes")
-    result = subprocess.run(["/usr/bin/python3", os.path.join(ctx.source, "scripts", "paper_figures.py"),
-                             os.path.join(data, "paper-small", "index.yaml"), "--instead", instead,
+    redraw_reproduction(ctx, "low-stokes", "paper-small", instead="paper-small-low-stokes")
+
+
+def redraw_reproduction(ctx, tables, data_set, instead=None):
+    """scripts/paper_figures.py on docs/reproduction/data/<data_set>/index.yaml (with --instead
+    that of the set named), with this build's `thicket fit`; its tables must be
+    docs/reproduction/<tables>/'s."""
+    def index_of(name):
+        index = os.path.join(ctx.source, "docs", "reproduction", "data", name, "index.yaml")
+        check(os.path.isfile(index), f"{index} is not committed")
+        return index
+    arguments = [index_of(data_set)] + (["--instead", index_of(instead)] if instead else [])
+    redrawn = os.path.join(ctx.workdir, tables)
+    result = subprocess.run(["/usr/bin/python3", os.path.join(ctx.source, "scripts", "paper_figures.py"), *arguments,
                              "-o", redrawn, "--thicket", ctx.thicket], capture_output=True, text=True, timeout=280)
+    # Exit 2: a fit could not be made (named in the tables); the tables are written all the same.
     check(result.returncode in (0, 2), result.stdout + result.stderr)
-    same_files(os.path.join(ctx.source, "docs", "reproduction", "low-stokes"), redrawn,
+    same_files(os.path.join(ctx.source, "docs", "reproduction", tables), redrawn,
                ["table1.md", "measurements.md", "measurements.json"])
 
 
