@@ -300,7 +300,7 @@ def deficit_exponents(fit, problems, deficit, prefix, ax):
     """Fig. 3's exponents n of Z_J - Z ~ (phi_J - phi)^n, per friction group (rows (delta phi,
     delta Z, error)), below and above DEFICIT_CROSSOVER; the fitted lines drawn on ax if given."""
     exponents = {}
-    styles = {"low_mu": "-", "high_mu": "--"}
+    styles = {"low_mu": "-", "high_mu": "--", "high_mu_extrapolated": ":"}
     for group, rows in deficit.items():
         for regime, option in [("below", "--max-delta-phi"), ("above", "--min-delta-phi")]:
             chosen = [r for r in rows if (r[0] <= DEFICIT_CROSSOVER) == (regime == "below")]
@@ -569,7 +569,10 @@ def main():
 
     # Fig. 3: the contact number deficit.
     fig, ax = plt.subplots(figsize=(5, 4))
-    deficit = {"low_mu": [], "high_mu": []}
+    # The paper's own reading of its high-mu data: the series whose Z_J was extrapolated collapse
+    # onto n ~ 1 at small delta phi, and only "including the points" whose Z_J came from Eq. 2
+    # do they tend to n ~ 0.3: so the high-mu exponents are given with and without those.
+    deficit = {"low_mu": [], "high_mu": [], "high_mu_extrapolated": []}
     for mu in mus:
         e = results["mu"][f"{mu:g}"]
         if e["Z_J"] != e["Z_J"]:
@@ -578,9 +581,12 @@ def main():
                 if e["phi_J"] - p["phi"] > 0 and e["Z_J"] - p["Z"] > 0]
         if rows:
             d = np.array(rows)
-            ax.errorbar(d[:, 0], d[:, 1], yerr=d[:, 2], fmt="o" if e["Z_J_source"] != "Eq. 2" else "s",
+            from_eq2 = e["Z_J_source"] == "Eq. 2"
+            ax.errorbar(d[:, 0], d[:, 1], yerr=d[:, 2], fmt="s" if from_eq2 else "o",
                         color=colours[mu], ms=4, label=f"mu = {mu:g}")
             deficit["low_mu" if mu <= LOW_MU_MAX else "high_mu"].extend(rows)
+            if mu > LOW_MU_MAX and not from_eq2:
+                deficit["high_mu_extrapolated"].extend(rows)
     results["deficit"] = deficit_exponents(fit, problems, deficit, "", ax)
     # The same with Z counted within h_min, which does not drift with k_n as the touching count
     # does (docs/speed-accuracy.md): Z_J within h_min extrapolated where it was (mu <= 0.75), from
@@ -588,10 +594,11 @@ def main():
     within_chain = results.get("within_gap_min")
     if within_chain:
         q_within = within_chain["q"][0]
-        deficit_within = {"low_mu": [], "high_mu": []}
+        deficit_within = {"low_mu": [], "high_mu": [], "high_mu_extrapolated": []}
         for mu in mus:
             e = results["mu"][f"{mu:g}"]
-            if f"{mu:g}" in within_chain["mu"]:
+            extrapolated = f"{mu:g}" in within_chain["mu"]
+            if extrapolated:
                 z_j = within_chain["mu"][f"{mu:g}"]["Z_J"]
             elif q_within == q_within and e["phi_J"] == e["phi_J"]:
                 z_j = 2.0 * q_within * e["phi_J"] / (1.0 - e["phi_J"])
@@ -599,9 +606,11 @@ def main():
                 continue
             if not all(p["Z_within_gap_min"] == p["Z_within_gap_min"] for p in series[mu]):
                 continue
-            deficit_within["low_mu" if mu <= LOW_MU_MAX else "high_mu"].extend(
-                (e["phi_J"] - p["phi"], z_j - p["Z_within_gap_min"], p["Z_within_gap_min_err"]) for p in series[mu]
-                if e["phi_J"] - p["phi"] > 0 and z_j - p["Z_within_gap_min"] > 0)
+            rows = [(e["phi_J"] - p["phi"], z_j - p["Z_within_gap_min"], p["Z_within_gap_min_err"])
+                    for p in series[mu] if e["phi_J"] - p["phi"] > 0 and z_j - p["Z_within_gap_min"] > 0]
+            deficit_within["low_mu" if mu <= LOW_MU_MAX else "high_mu"].extend(rows)
+            if mu > LOW_MU_MAX and extrapolated:
+                deficit_within["high_mu_extrapolated"].extend(rows)
         results["deficit_within_gap_min"] = deficit_exponents(fit, problems, deficit_within, "within_gap_min_", None)
     ax.set(xscale="log", yscale="log", xlabel="phi_J - phi", ylabel="Z_J - Z",
            title="Fig. 3: contact number deficit")
@@ -759,7 +768,12 @@ def main():
             ax.errorbar([p["ratio"] for p in s], [p["f"] for p in s], yerr=[p["f_err"] for p in s], fmt="o",
                         color=plt.cm.cividis(k / max(len(phis) - 1, 1)), label=f"phi = {phi:g}")
         ratio = np.logspace(math.log10(min(r for r, _ in rows)) - 0.3, math.log10(max(r for r, _ in rows)) + 0.3, 200)
-        for key, style in [("low", "-"), ("high", "--")]:
+        # Eq. 4 with the paper's own Table 1 shapes too: whether this run's f(sigma/sigma*) gives the
+        # paper's alpha when P(theta) is the paper's, i.e. whether a miss of alpha is P(theta)'s.
+        _, b_paper, c_paper, beta_paper = PAPER["table1"]["mu = 1e-4"]
+        params["paper_low"] = (b_paper, c_paper, beta_paper)
+        params["paper_high"] = (0.0, math.nan, PAPER["table1"]["mu -> infinity"][3])
+        for key, style in [("low", "-"), ("high", "--"), ("paper_low", ":"), ("paper_high", "-.")]:
             if key not in params:
                 continue
             b, c, beta = params[key]
@@ -771,7 +785,7 @@ def main():
             results["clm"][f"alpha_{key}_mu_fit"] = (alpha, alpha_err)
             if result:
                 ax.plot(ratio, eq4(ratio, alpha, b, c, beta), style, color="k", lw=1,
-                        label=f"Eq. 4, {key}-mu P(theta): alpha = {alpha:.2f}")
+                        label=f"Eq. 4, {key.replace('_', ' ')}-mu P(theta): alpha = {alpha:.2f}")
         ax.set(xscale="log", xlabel="sigma / sigma*", ylabel="f (frictional contacts)", ylim=(-0.02, 1.02),
                title="Fig. 4c: frictional fraction in the CLM")
         ax.legend(fontsize=6)
@@ -951,10 +965,11 @@ def write_tables(out, results):
             lo, hi = d["delta_phi_range"]
             lines.append(f"| n{count}, {key.replace('_', ' ')} ({d['rows']} rows, delta phi {lo:.3g}-{hi:.3g}) | "
                          f"{fmt((d['n'], d['n_err']))} | ~{paper} |")
-    for key in ("alpha_low_mu_fit", "alpha_high_mu_fit"):
+    for key, shape in (("alpha_low_mu_fit", "low-mu P(theta)"), ("alpha_high_mu_fit", "high-mu P(theta)"),
+                       ("alpha_paper_low_mu_fit", "the paper's Table 1 P(theta) at mu = 1e-4"),
+                       ("alpha_paper_high_mu_fit", "the paper's Table 1 P(theta) at mu -> infinity")):
         if key in results["clm"]:
-            lines.append(f"| alpha (Eq. 4, {key.split('_')[1]}-mu P(theta)) | {fmt(tuple(results['clm'][key]))} | "
-                         f"{PAPER['alpha_clm']} |")
+            lines.append(f"| alpha (Eq. 4, {shape}) | {fmt(tuple(results['clm'][key]))} | {PAPER['alpha_clm']} |")
     cost = results.get("cost")
     if cost and cost["rows"]:
         lines += ["", "What the points cost (mean per point; wall time of a one-thread run, which depends on what "
