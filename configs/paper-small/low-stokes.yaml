@@ -20,3 +20,9 @@ grid:
   # whole mu = 10 series is at one Stokes number.
   - {particles.density: [0.0025], run.strain: [4.0], forces.contact.friction: [10.0],
      volume_fraction: [0.46, 0.49, 0.52]}
+  # Appended (2026-12-17): the mu = 1 series too, near points first, so that every series with
+  # its Z_J from Eq. 2 (mu = 1 and 10, Fig. 3's high-friction exponents) is at one Stokes number.
+  - {particles.density: [0.0025], run.strain: [4.0], forces.contact.friction: [1.0],
+     volume_fraction: [0.53, 0.55, 0.56, 0.565, 0.57, 0.575]}
+  - {particles.density: [0.0025], run.strain: [4.0], forces.contact.friction: [1.0],
+     volume_fraction: [0.47, 0.50]}
