@@ -126,6 +126,7 @@ def read_point(folder, entry):
         point[name], point[name + "_err"] = summary_figure(summary, path)
     physics = summary.get("physics", {})
     point["stiffness"] = float(physics.get("contact_stiffness", math.nan))
+    point["stokes_number"] = float(physics.get("stokes_number", math.nan))
     # What the point cost: steps are exact and do not depend on the machine's load; the wall
     # time of a one-thread run does.
     point["steps"] = int(summary["run"]["steps"])
@@ -216,6 +217,17 @@ def replace_points(points, replacements):
     for r in replacements:
         r["replaces"] = key(r) in present
     return [p for p in points if key(p) not in instead] + replacements
+
+
+def same_points(points, like):
+    """The points of the same (mu, phi, critical load, Stokes number) as a point of like."""
+    def key(p):
+        return (p["mu"], p["phi"], p["critical_load"], p["stokes_number"])
+    wanted = {key(p) for p in like}
+    kept = [p for p in points if key(p) in wanted]
+    if not kept:
+        raise SystemExit("paper_figures: --same-points-as: no point in common")
+    return kept
 
 
 def export_data(points, folder):
@@ -372,6 +384,10 @@ def main():
                         help="points of these indexes replace the points of the same friction, volume fraction "
                              "and critical load in SWEEP_INDEX (e.g. the same points rerun at another Stokes number); "
                              "a point with no counterpart is added")
+    parser.add_argument("--same-points-as", metavar="SWEEP_INDEX",
+                        help="keep only the points of the same friction, volume fraction, critical load and "
+                             "Stokes number as a point of this index (e.g. the 500-sphere counterparts of a "
+                             "finite-size set)")
     parser.add_argument("--export", metavar="FOLDER",
                         help="also write the points as data (summaries and P(theta) means, no HDF5) to FOLDER")
     args = parser.parse_args()
@@ -380,7 +396,7 @@ def main():
     thicket = args.thicket or shutil.which("thicket") or os.path.join(root, "build/release/bin/thicket")
     if not os.access(thicket, os.X_OK):
         raise SystemExit(f"paper_figures: no thicket binary at {thicket} (build it, or pass --thicket)")
-    for index in args.indexes + args.instead:
+    for index in args.indexes + args.instead + ([args.same_points_as] if args.same_points_as else []):
         if not os.path.isfile(index):
             raise SystemExit(f"paper_figures: {index}: no such sweep index")
     out = args.output or os.path.join(os.path.dirname(os.path.abspath(args.indexes[0])), "figures")
@@ -390,6 +406,8 @@ def main():
     points = read_sweeps(args.indexes, problems)
     if args.instead:
         points = replace_points(points, read_sweeps(args.instead, problems))
+    if args.same_points_as:
+        points = same_points(points, read_sweeps([args.same_points_as], problems))
     if args.export:
         export_data(points, args.export)
     jammed = [p for p in points if p["jammed"] or p["stiffness_at_bound"]]

@@ -70,7 +70,7 @@ endforeach()
 # scripts/paper_figures.py on a tiny real sweep (tests/cli/paper_figures_tests.py): every figure
 # and table is written, and the tables hold what the points' summaries say.
 foreach(case IN ITEMS draws_every_figure_and_tables_of_what_the_points_measured exported_data_redraws_the_same_tables
-                      refuses_what_is_not_a_sweep_index)
+                      same_points_as_keeps_only_the_points_another_index_repeats refuses_what_is_not_a_sweep_index)
   add_test(NAME cli.paper_figures.${case}
            COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paper_figures_tests.py ${case}
                    --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}

@@ -140,6 +140,34 @@ def exported_data_redraws_the_same_tables(ctx):
     check("run-normalised" in open(ctx.path("from_data", "table1.md")).read(), "no run-normalised rows in Table 1")
 
 
+def same_points_as_keeps_only_the_points_another_index_repeats(ctx):
+    """--same-points-as keeps the points of the same friction, volume fraction, critical load and
+    Stokes number as a point of the other index (e.g. the 500-sphere counterparts of a finite-size
+    set), and no others; with nothing in common it stops."""
+    index = ctx.sweep()
+    listing = yaml.safe_load(open(index))
+    plain = [p for p in listing["points"] if "forces.contact.critical_load" not in p["set"]]
+    at_055 = [p for p in plain if p["set"]["volume_fraction"] == 0.55]
+    check(len(at_055) == 2, at_055)
+    # A point at 0.56 whose summary says another Stokes number: the same grid values, not the same point.
+    other = next(p for p in plain if p["set"]["volume_fraction"] == 0.56)
+    summary = yaml.safe_load(open(ctx.path("points", other["summary"])))
+    summary["physics"]["stokes_number"] = "0.0025"
+    with open(ctx.path("points", "other-st.summary.yaml"), "w") as f:
+        yaml.safe_dump(summary, f)
+    like = at_055 + [dict(other, name="other-st", summary="other-st.summary.yaml")]
+    with open(ctx.path("points", "like.yaml"), "w") as f:
+        yaml.safe_dump({"points": like}, f)
+    result = ctx.figures(index, "--same-points-as", ctx.path("points", "like.yaml"), "-o", ctx.path("same"))
+    check(result.returncode in (0, 2), result.stderr)
+    results = json.load(open(ctx.path("same", "measurements.json")))
+    check(results["points"] == 2 and sorted(results["mu"]) == ["0.0001", "10"], results)
+    with open(ctx.path("points", "unlike.yaml"), "w") as f:
+        yaml.safe_dump({"points": like[2:]}, f)
+    result = ctx.figures(index, "--same-points-as", ctx.path("points", "unlike.yaml"), "-o", ctx.path("none"))
+    check(result.returncode == 1 and "no point in common" in result.stderr, result.stderr)
+
+
 def refuses_what_is_not_a_sweep_index(ctx):
     result = ctx.figures(ctx.path("missing.yaml"))
     check(result.returncode == 1 and "no such sweep index" in result.stderr, result.stderr)
