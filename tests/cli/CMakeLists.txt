@@ -81,7 +81,7 @@ endforeach()
 # The committed results of the long studies and sweeps are what their committed data makes
 # (tests/cli/committed_results_tests.py): the tables are redrawn from the data alone and compared.
 foreach(case IN ITEMS hard_sphere_study_tables_are_what_its_data_makes reproduction_tables_are_what_its_data_makes
-                 low_stokes_tables_are_what_their_data_makes)
+                 low_stokes_tables_are_what_their_data_makes finite_size_tables_are_what_their_data_makes)
   add_test(NAME cli.committed_results.${case}
            COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/committed_results_tests.py ${case}
                    --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}

@@ -61,22 +61,32 @@ def low_stokes_tables_are_what_their_data_makes(ctx):
     redraw_reproduction(ctx, "low-stokes", "paper-small", instead="paper-small-low-stokes")
 
 
-def redraw_reproduction(ctx, tables, data_set, instead=None):
-    """scripts/paper_figures.py on docs/reproduction/data/<data_set>/index.yaml (with --instead
-    that of the set named), with this build's `thicket fit`; its tables must be
-    docs/reproduction/<tables>/'s."""
+def finite_size_tables_are_what_their_data_makes(ctx):
+    """docs/reproduction/finite-size/: Table 1 of the 1872-sphere points and of their 500-sphere
+    counterparts (--same-points-as), from the committed data sets."""
+    redraw_reproduction(ctx, "finite-size/n1872", "paper-small-finite-size", names=["table1.md"])
+    redraw_reproduction(ctx, "finite-size/n500", ["paper-small", "paper-small-low-stokes"],
+                        same_points_as="paper-small-finite-size", names=["table1.md"])
+
+
+def redraw_reproduction(ctx, tables, data_sets, instead=None, same_points_as=None,
+                        names=("table1.md", "measurements.md", "measurements.json")):
+    """scripts/paper_figures.py on docs/reproduction/data/<data set>/index.yaml (one or several;
+    with --instead or --same-points-as those of the sets named), with this build's `thicket fit`;
+    its tables must be docs/reproduction/<tables>/'s."""
     def index_of(name):
         index = os.path.join(ctx.source, "docs", "reproduction", "data", name, "index.yaml")
         check(os.path.isfile(index), f"{index} is not committed")
         return index
-    arguments = [index_of(data_set)] + (["--instead", index_of(instead)] if instead else [])
+    arguments = [index_of(name) for name in ([data_sets] if isinstance(data_sets, str) else data_sets)]
+    arguments += ["--instead", index_of(instead)] if instead else []
+    arguments += ["--same-points-as", index_of(same_points_as)] if same_points_as else []
     redrawn = os.path.join(ctx.workdir, tables)
     result = subprocess.run(["/usr/bin/python3", os.path.join(ctx.source, "scripts", "paper_figures.py"), *arguments,
                              "-o", redrawn, "--thicket", ctx.thicket], capture_output=True, text=True, timeout=280)
     # Exit 2: a fit could not be made (named in the tables); the tables are written all the same.
     check(result.returncode in (0, 2), result.stdout + result.stderr)
-    same_files(os.path.join(ctx.source, "docs", "reproduction", tables), redrawn,
-               ["table1.md", "measurements.md", "measurements.json"])
+    same_files(os.path.join(ctx.source, "docs", "reproduction", tables), redrawn, list(names))
 
 
 if __name__ == "__main__":

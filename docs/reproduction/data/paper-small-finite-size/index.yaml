@@ -25,3 +25,23 @@ points:
     volume_fraction: 0.545
   summary: point-0002.summary.yaml
   data: point-0002.json
+- name: point-0003
+  status: complete
+  set:
+    particles.count: 1872
+    particles.density: 0.0025
+    run.strain: 4.0
+    forces.contact.friction: 10.0
+    volume_fraction: 0.53
+  summary: point-0003.summary.yaml
+  data: point-0003.json
+- name: point-0004
+  status: complete
+  set:
+    particles.count: 1872
+    particles.density: 0.0025
+    run.strain: 4.0
+    forces.contact.friction: 10.0
+    volume_fraction: 0.55
+  summary: point-0004.summary.yaml
+  data: point-0004.json
