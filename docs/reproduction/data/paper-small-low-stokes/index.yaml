@@ -118,3 +118,75 @@ points:
     volume_fraction: 0.52
   summary: point-0012.summary.yaml
   data: point-0012.json
+- name: point-0013
+  status: complete
+  set:
+    particles.density: 0.0025
+    run.strain: 4.0
+    forces.contact.friction: 1.0
+    volume_fraction: 0.53
+  summary: point-0013.summary.yaml
+  data: point-0013.json
+- name: point-0014
+  status: complete
+  set:
+    particles.density: 0.0025
+    run.strain: 4.0
+    forces.contact.friction: 1.0
+    volume_fraction: 0.55
+  summary: point-0014.summary.yaml
+  data: point-0014.json
+- name: point-0015
+  status: complete
+  set:
+    particles.density: 0.0025
+    run.strain: 4.0
+    forces.contact.friction: 1.0
+    volume_fraction: 0.56
+  summary: point-0015.summary.yaml
+  data: point-0015.json
+- name: point-0016
+  status: complete
+  set:
+    particles.density: 0.0025
+    run.strain: 4.0
+    forces.contact.friction: 1.0
+    volume_fraction: 0.565
+  summary: point-0016.summary.yaml
+  data: point-0016.json
+- name: point-0017
+  status: complete
+  set:
+    particles.density: 0.0025
+    run.strain: 4.0
+    forces.contact.friction: 1.0
+    volume_fraction: 0.57
+  summary: point-0017.summary.yaml
+  data: point-0017.json
+- name: point-0018
+  status: complete
+  set:
+    particles.density: 0.0025
+    run.strain: 4.0
+    forces.contact.friction: 1.0
+    volume_fraction: 0.575
+  summary: point-0018.summary.yaml
+  data: point-0018.json
+- name: point-0019
+  status: complete
+  set:
+    particles.density: 0.0025
+    run.strain: 4.0
+    forces.contact.friction: 1.0
+    volume_fraction: 0.47
+  summary: point-0019.summary.yaml
+  data: point-0019.json
+- name: point-0020
+  status: complete
+  set:
+    particles.density: 0.0025
+    run.strain: 4.0
+    forces.contact.friction: 1.0
+    volume_fraction: 0.5
+  summary: point-0020.summary.yaml
+  data: point-0020.json
