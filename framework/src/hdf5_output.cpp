@@ -1,6 +1,12 @@
 #include "thicket/framework/hdf5_output.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -339,6 +345,57 @@ bool path_exists(const std::string& path) {
   return std::filesystem::exists(std::filesystem::symlink_status(path, error));
 }
 
+// Where a new output file is made before it takes its name: beside the target (a rename stays
+// inside one file system), hidden, and named by the process so that two runs never share it.
+std::string sibling_path(const std::string& path) {
+  const std::filesystem::path target(path);
+  std::string name(".");
+  name += target.filename().string();
+  name += '.';
+  name += std::to_string(::getpid());
+  name += ".new";
+  return (target.parent_path() / name).string();
+}
+
+[[noreturn]] void fail_to_place(const std::string& path, const char* what, int error) {
+  throw std::runtime_error("cannot create output file " + path + ": " + what + ": " + std::strerror(error));
+}
+
+// Gives the file made at `fresh` the name `path`. create_new: only if `path` does not exist
+// (link() refuses an existing name, so no other run can slip in between a check and the
+// creation). overwrite: only if no other process has `path` open through HDF5, which holds an
+// exclusive flock on a file it writes and a shared one on a file it reads; the old file keeps
+// our lock until the new one has replaced it, and its contents are never touched.
+void move_into_place(const std::string& fresh, const std::string& path, Hdf5Output::Mode mode) {
+  if (mode == Hdf5Output::Mode::create_new) {
+    if (::link(fresh.c_str(), path.c_str()) == 0) {
+      ::unlink(fresh.c_str());
+      return;
+    }
+    const int error = errno;
+    if (error == EEXIST) refuse_existing(path);
+    // A file system without hard links: rename, which cannot refuse an existing name, so the
+    // check is made just before it.
+    if (error != EPERM && error != ENOTSUP && error != EOPNOTSUPP) fail_to_place(path, "link", error);
+    if (path_exists(path)) refuse_existing(path);
+  }
+  const int old_file = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+  if (old_file >= 0 && ::flock(old_file, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    ::close(old_file);
+    if (error == EWOULDBLOCK) {
+      throw std::runtime_error("output file " + path +
+                               " is open in another process (a run still writing it, or a reader: it holds the "
+                               "file's lock); nothing was changed");
+    }
+    fail_to_place(path, "lock", error);
+  }
+  const int renamed = ::rename(fresh.c_str(), path.c_str());
+  const int error = errno;
+  if (old_file >= 0) ::close(old_file);
+  if (renamed != 0) fail_to_place(path, "rename", error);
+}
+
 }  // namespace
 
 // Members are destroyed in reverse order: the sinks (and their open groups and datasets)
@@ -378,22 +435,33 @@ Hdf5Output::Hdf5Output(const std::string& path, Mode mode) : path_(path) {
   if (mode == Mode::create_new && path_exists(path)) {
     refuse_existing(path);
   }
+  // The file is made beside the target and takes its name only once it exists (move_into_place):
+  // a creation that fails (a full disk, a missing folder) leaves the target as it was, and an
+  // overwrite never truncates a file that another run is writing (H5F_ACC_TRUNC on the target
+  // would empty it before finding the other run's lock).
   // The default file-access properties keep the earliest file format: its superblock has no
   // "file is open for writing" flag, so a file left by a killed run opens without h5clear.
-  // EXCL also closes the race between the check above and the creation.
-  const unsigned flags = mode == Mode::create_new ? H5F_ACC_EXCL : H5F_ACC_TRUNC;
+  const std::string fresh = sibling_path(path);
   hdf5::PropertyListHandle access(H5Pcreate(H5P_FILE_ACCESS));
   disable_metadata_evictions(access.get());
-  hdf5::FileHandle file(H5Fcreate(path.c_str(), flags, H5P_DEFAULT, access.get()));
+  hdf5::FileHandle file(H5Fcreate(fresh.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access.get()));
   if (file.get() < 0) {
-    if (mode == Mode::create_new && path_exists(path)) {
-      refuse_existing(path);
-    }
+    const std::string reason = hdf5::last_error_message();
+    std::error_code ignored;
     const std::filesystem::path folder = std::filesystem::path(path).parent_path();
     if (!folder.empty() && !path_exists(folder.string())) {
       throw std::runtime_error("cannot create output file " + path + ": no folder " + folder.string());
     }
-    throw std::runtime_error("cannot create output file " + path + ": " + hdf5::last_error_message());
+    std::filesystem::remove(fresh, ignored);
+    throw std::runtime_error("cannot create output file " + path + ": " + reason);
+  }
+  try {
+    move_into_place(fresh, path, mode);
+  } catch (...) {
+    file.reset();
+    std::error_code ignored;
+    std::filesystem::remove(fresh, ignored);
+    throw;
   }
   const hdf5::Location where{path, "/"};
   hdf5::GroupHandle root_group(where.check(H5Gopen2(file.get(), "/", H5P_DEFAULT), "cannot open"));

@@ -7,6 +7,7 @@ set(cli_cases
   bad_input_is_reported_before_any_work
   overrides_are_validated_like_the_file
   existing_output_is_not_overwritten
+  a_refused_overwrite_leaves_a_running_file_alone
   observers_do_not_change_the_trajectory
   same_seed_same_result
   sigkill_leaves_a_readable_file

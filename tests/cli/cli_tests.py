@@ -211,6 +211,37 @@ def existing_output_is_not_overwritten(ctx):
         check(f.attrs["status"] == "complete", "overwrite run incomplete")
 
 
+def a_refused_overwrite_leaves_a_running_file_alone(ctx):
+    """`--overwrite` on a file that another run is writing is refused before it touches it: the
+    first run's file keeps growing and stays readable, and nothing is left beside it."""
+    scene = ctx.small_scene("w.yaml", strain=1000.0, observers="  - {type: rheology, every: {strain: 0.002}}\n")
+    out = ctx.path("shared.h5")
+    first = subprocess.Popen([ctx.thicket, "run", scene, "-o", out, "--quiet"], cwd=ctx.workdir)
+    try:
+        for _ in range(200):
+            if os.path.exists(out) and os.path.getsize(out) > 0:
+                break
+            time.sleep(0.05)
+        check(first.poll() is None and os.path.exists(out), "the first run did not start writing")
+        size = os.path.getsize(out)
+        second = ctx.run("run", ctx.small_scene("w2.yaml", strain=0.05, observers="  []"), "-o", out,
+                         "--overwrite", "--quiet", expect=1)
+        check("is open in another process" in second.stderr and "nothing was changed" in second.stderr,
+              second.stderr)
+        check(os.path.getsize(out) >= size, f"the file shrank from {size} to {os.path.getsize(out)} bytes")
+        time.sleep(1.0)
+        check(first.poll() is None, "the first run stopped")
+    finally:
+        first.send_signal(signal.SIGKILL)
+        first.wait()
+    with h5py.File(out, "r") as f:
+        check(f.attrs["status"] == "running", f"status {f.attrs['status']}")  # killed by the test
+        check(len(f["observers/rheology/strain"]) >= 1, "the first run's observations are gone")
+        check(float(yaml.safe_load(f["scene"][()].decode())["run"]["strain"]) == 1000.0, "not the first run's file")
+    leftovers = [name for name in os.listdir(ctx.workdir) if name.endswith(".new")]
+    check(not leftovers, f"left beside the output: {leftovers}")
+
+
 def final(path, name):
     with h5py.File(path, "r") as f:
         return f["final"][name][:]

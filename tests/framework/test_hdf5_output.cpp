@@ -1,12 +1,15 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
+#include <fcntl.h>
 #include <signal.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -245,6 +248,42 @@ TEST_F(Hdf5OutputTest, OverwriteReplacesAnExistingFile) {
   const Hdf5Input input(path);
   EXPECT_FALSE(input.exists("/old"));
   EXPECT_EQ(input.read_reals("/new"), (std::vector<double>{2.0}));
+}
+
+TEST_F(Hdf5OutputTest, OverwriteRefusesAFileAnotherProcessHoldsAndLeavesItUntouched) {
+  const std::string path = file("running.h5");
+  {
+    std::ofstream existing(path, std::ios::binary);
+    existing << "a run still writing";
+  }
+  // What HDF5 does in the run that writes it: an exclusive flock on the file. flock locks
+  // belong to an open file description, so this one conflicts with the output's own open.
+  const int writer = ::open(path.c_str(), O_RDONLY);
+  ASSERT_GE(writer, 0);
+  ASSERT_EQ(::flock(writer, LOCK_EX | LOCK_NB), 0);
+  const std::string message = runtime_error_of([&] { Hdf5Output output(path, Hdf5Output::Mode::overwrite); });
+  ::close(writer);
+  EXPECT_NE(message.find("is open in another process"), std::string::npos) << message;
+  EXPECT_NE(message.find("nothing was changed"), std::string::npos) << message;
+  EXPECT_EQ(file_contents(path), "a run still writing");
+  // Nothing is left beside it either.
+  EXPECT_EQ(std::distance(fs::directory_iterator(fs::path(path).parent_path()), fs::directory_iterator()), 1);
+}
+
+TEST_F(Hdf5OutputTest, AFileTakesItsNameOnlyOnceItExistsAndLeavesNothingBeside) {
+  const std::string path = file("run.h5");
+  {
+    Hdf5Output output(path, Hdf5Output::Mode::create_new);
+    output.root().append("series", 1.0);
+    output.flush();
+    EXPECT_TRUE(fs::exists(path));  // readable under its name while the run writes
+  }
+  {
+    Hdf5Output output(path, Hdf5Output::Mode::overwrite);
+    output.root().append("series", 2.0);
+  }
+  EXPECT_EQ(Hdf5Input(path).read_reals("/series"), (std::vector<double>{2.0}));
+  EXPECT_EQ(std::distance(fs::directory_iterator(fs::path(path).parent_path()), fs::directory_iterator()), 1);
 }
 
 TEST_F(Hdf5OutputTest, WritesTheFormatThatH5pyAndOldReadersExpect) {
