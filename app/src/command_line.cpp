@@ -16,6 +16,7 @@
 #include "thicket/app/fit_command.hpp"
 #include "thicket/app/graph_command.hpp"
 #include "thicket/app/option_parsing.hpp"
+#include "thicket/app/output_files.hpp"
 #include "thicket/app/progress_bar.hpp"
 #include "thicket/app/scene_setup.hpp"
 #include "thicket/app/sweep_command.hpp"
@@ -130,6 +131,18 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
   run_options.output_path = default_output_path(scene, output);
   // validate writes nothing, so an existing output file is no reason to refuse the scene.
   run_options.overwrite = validate_only || vm.count("overwrite") != 0u || scene.root.section("output").boolean("overwrite");
+  if (!validate_only) {
+    // No output of a run may be one of its inputs, nor the summary its output; the summary
+    // obeys --overwrite as the output file does.
+    std::vector<CommandInput> inputs{{scene_file, "the scene"}};
+    const Settings& particles = scene.root.section("particles");
+    if (particles.has("from")) inputs.push_back({particles.text("from"), "particles.from"});
+    check_writable_output(run_options.output_path, "output", true, inputs);
+    if (!summary_file.empty()) {
+      inputs.push_back({run_options.output_path, "the output"});
+      check_writable_output(summary_file, "summary", run_options.overwrite, inputs);
+    }
+  }
   // Validation prepares the run exactly as `run` does (physics, packing, observers), so
   // whatever `run` would refuse, `validate` refuses too; it only stops short of the output file.
   SimulationRun run(scene, registry, run_options);
@@ -148,10 +161,15 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
   auto progress = make_progress(style, err, run.end_strain(), run.physics().particle_count());
   const RunReport report = run.execute(progress.get());
 
+  bool summary_written = true;
   if (!summary_file.empty()) {
-    std::ofstream file(summary_file);
-    file << report.summary.to_yaml() << "\n";
-    if (!file) err << "thicket: could not write the summary to " << summary_file << "\n";
+    try {
+      write_file_whole(summary_file, report.summary.to_yaml() + "\n");
+    } catch (const std::exception& error) {
+      err << "thicket: " << error.what() << ": the summary is lost (the run's figures are in "
+          << run_options.output_path << ")\n";
+      summary_written = false;
+    }
   }
   if (!report.outcome.completed) {
     err << "thicket: the run stopped: " << report.outcome.failure << "\n"
@@ -161,7 +179,7 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
     return exit_run_failed;
   }
   if (!quiet) print_run_summary(out, report, run_options.output_path);
-  return exit_ok;
+  return summary_written ? exit_ok : exit_run_failed;
 }
 
 int command_list(const std::vector<std::string>& arguments, std::ostream& out) {

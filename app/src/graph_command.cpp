@@ -1,13 +1,14 @@
 #include "thicket/app/graph_command.hpp"
 
-#include <fstream>
 #include <ostream>
+#include <sstream>
 
 #include <boost/program_options.hpp>
 #include <yaml-cpp/yaml.h>
 
 #include "thicket/app/command_line.hpp"
 #include "thicket/app/option_parsing.hpp"
+#include "thicket/app/output_files.hpp"
 #include "thicket/framework/hdf5_output.hpp"
 #include "thicket/graphs/graph_export.hpp"
 #include "thicket/graphs/network_statistics.hpp"
@@ -63,6 +64,7 @@ int graph_command(const std::vector<std::string>& arguments, std::ostream& out, 
       "snapshot", po::value(&snapshot_text), "which stored snapshot: a number from 0, or last (default)")(
       "format", po::value(&format), "export format: graphml (NetworkX, Gephi) or dot (Graphviz)")(
       "output,o", po::value(&output), "file to write the export to")(
+      "overwrite", "replace an existing export file")(
       "stats", "print the analyses of the snapshot as YAML instead of exporting")(
       "subnetwork", po::value(&subnetwork), "all (default), strong, weak, frictional or sliding")(
       "observer", po::value(&observer), "name of the force_network observer in the run (default force_network)");
@@ -80,6 +82,7 @@ int graph_command(const std::vector<std::string>& arguments, std::ostream& out, 
     throw po::error("--format expects graphml or dot, got '" + format + "'");
   }
 
+  if (!stats) check_writable_output(output, "export", vm.count("overwrite") != 0u, {{file, "the run file"}});
   const Hdf5Input input(file);
   const auto snapshot = observers::ArchivedSnapshot::read(input, "/observers/" + observer, parse_snapshot(snapshot_text));
   const graphs::ForceNetwork network = graphs::build_force_network(snapshot.view());
@@ -88,19 +91,16 @@ int graph_command(const std::vector<std::string>& arguments, std::ostream& out, 
     out << statistics_yaml(graphs::network_statistics(view), snapshot, subnetwork) << "\n";
     return exit_ok;
   }
-  std::ofstream stream(output);
-  if (!stream) {
-    err << "thicket: cannot write " << output << "\n";
-    return exit_bad_input;
-  }
+  std::ostringstream stream;
   if (format == "graphml") {
     graphs::write_force_network_graphml(stream, view);
   } else {
     graphs::write_force_network_dot(stream, view);
   }
-  stream.close();
-  if (!stream) {
-    err << "thicket: writing " << output << " failed\n";
+  try {
+    write_file_whole(output, stream.str());
+  } catch (const std::exception& error) {
+    err << "thicket: " << error.what() << "\n";
     return exit_bad_input;
   }
   out << "thicket: snapshot " << snapshot.index() << " (strain " << snapshot.view().clock.strain << ", subnetwork "

@@ -8,6 +8,7 @@ set(cli_cases
   overrides_are_validated_like_the_file
   existing_output_is_not_overwritten
   a_refused_overwrite_leaves_a_running_file_alone
+  no_command_writes_over_its_inputs_or_an_unasked_file
   observers_do_not_change_the_trajectory
   same_seed_same_result
   sigkill_leaves_a_readable_file

@@ -242,6 +242,49 @@ def a_refused_overwrite_leaves_a_running_file_alone(ctx):
     check(not leftovers, f"left beside the output: {leftovers}")
 
 
+def no_command_writes_over_its_inputs_or_an_unasked_file(ctx):
+    """An export, a summary or an output that is one of the command's own inputs is refused
+    before any work; an existing summary or export is replaced only with --overwrite; and a
+    summary that cannot be written makes the run exit non-zero, its output complete."""
+    observers = "  - {type: force_network, every: {strain: 0.05}}\n"
+    text = SMALL_SCENE.format(seed=4, strain=0.1, observers=observers).replace("volume_fraction: 0.3",
+                                                                              "volume_fraction: 0.5")
+    scene = ctx.scene("own.yaml", text)
+    out = ctx.path("own.h5")
+    ctx.run("run", scene, "-o", out, "--quiet")
+
+    def contents(path):
+        with open(path, "rb") as f:
+            return f.read()
+
+    run_file, scene_text = contents(out), contents(scene)
+    refused = ctx.run("graph", out, "--format", "graphml", "-o", out, expect=1)
+    check("is the run file" in refused.stderr, refused.stderr)
+    for args, why in (((scene, "-o", ctx.path("x.h5"), "--summary", scene), "is the scene"),
+                      ((scene, "-o", ctx.path("y.h5"), "--summary", ctx.path("y.h5")), "is the output"),
+                      ((scene, "-o", scene, "--overwrite"), "is the scene"),
+                      ((scene, "-o", ctx.path("z.h5"), "--summary", out), "exists; pass --overwrite")):
+        refused = ctx.run("run", *args, "--quiet", expect=1)
+        check(why in refused.stderr, refused.stderr)
+    check(contents(out) == run_file and contents(scene) == scene_text, "an input was changed")
+    check(not any(os.path.exists(ctx.path(name)) for name in ("x.h5", "y.h5", "z.h5")), "a refused run wrote output")
+
+    export = ctx.path("own.graphml")
+    ctx.run("graph", out, "--format", "graphml", "-o", export)
+    refused = ctx.run("graph", out, "--format", "dot", "-o", export, expect=1)
+    check("exists; pass --overwrite" in refused.stderr and contents(export).startswith(b"<?xml"), refused.stderr)
+    ctx.run("graph", out, "--format", "dot", "-o", export, "--overwrite")
+    check(not contents(export).startswith(b"<?xml") and b"graph" in contents(export)[:200], "not replaced by the DOT export")
+
+    lost = ctx.run("run", scene, "-o", ctx.path("w.h5"), "--quiet", "--summary", ctx.path("no/such/folder/s.yaml"),
+                   expect=2)
+    check("the summary is lost" in lost.stderr and "no folder" in lost.stderr, lost.stderr)
+    with h5py.File(ctx.path("w.h5"), "r") as f:
+        check(f.attrs["status"] == "complete", f"status {f.attrs['status']}")
+    leftovers = [name for name in os.listdir(ctx.workdir) if name.endswith(".new")]
+    check(not leftovers, f"left beside the outputs: {leftovers}")
+
+
 def final(path, name):
     with h5py.File(path, "r") as f:
         return f["final"][name][:]
