@@ -1,11 +1,11 @@
 #include "thicket/app/output_files.hpp"
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
+
+#include "thicket/framework/hdf5_output.hpp"
 
 namespace thicket::app {
 
@@ -37,12 +37,7 @@ void check_writable_output(const std::string& target, std::string_view role, boo
 
 void write_file_whole(const std::string& path, std::string_view text) {
   const fs::path target(path);
-  std::string name(".");
-  name += target.filename().string();
-  name += '.';
-  name += std::to_string(::getpid());
-  name += ".new";
-  const fs::path fresh = target.parent_path() / name;
+  const fs::path fresh = staging_path(path);
   {
     std::ofstream file(fresh, std::ios::binary);
     file << text;

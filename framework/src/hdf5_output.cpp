@@ -345,18 +345,6 @@ bool path_exists(const std::string& path) {
   return std::filesystem::exists(std::filesystem::symlink_status(path, error));
 }
 
-// Where a new output file is made before it takes its name: beside the target (a rename stays
-// inside one file system), hidden, and named by the process so that two runs never share it.
-std::string sibling_path(const std::string& path) {
-  const std::filesystem::path target(path);
-  std::string name(".");
-  name += target.filename().string();
-  name += '.';
-  name += std::to_string(::getpid());
-  name += ".new";
-  return (target.parent_path() / name).string();
-}
-
 [[noreturn]] void fail_to_place(const std::string& path, const char* what, int error) {
   throw std::runtime_error("cannot create output file " + path + ": " + what + ": " + std::strerror(error));
 }
@@ -430,6 +418,16 @@ void disable_metadata_evictions(hid_t file_access) {
 
 }  // namespace
 
+std::string staging_path(const std::string& path) {
+  const std::filesystem::path target(path);
+  std::string name(".");
+  name += target.filename().string();
+  name += '.';
+  name += std::to_string(::getpid());
+  name += ".new";
+  return (target.parent_path() / name).string();
+}
+
 Hdf5Output::Hdf5Output(const std::string& path, Mode mode) : path_(path) {
   hdf5::QuietErrors quiet;
   if (mode == Mode::create_new && path_exists(path)) {
@@ -441,7 +439,7 @@ Hdf5Output::Hdf5Output(const std::string& path, Mode mode) : path_(path) {
   // would empty it before finding the other run's lock).
   // The default file-access properties keep the earliest file format: its superblock has no
   // "file is open for writing" flag, so a file left by a killed run opens without h5clear.
-  const std::string fresh = sibling_path(path);
+  const std::string fresh = staging_path(path);
   hdf5::PropertyListHandle access(H5Pcreate(H5P_FILE_ACCESS));
   disable_metadata_evictions(access.get());
   hdf5::FileHandle file(H5Fcreate(fresh.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access.get()));

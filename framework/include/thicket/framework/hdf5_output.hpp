@@ -9,6 +9,11 @@
 
 namespace thicket {
 
+// Where a new file that will be named `path` is written first: beside it (a rename stays inside
+// one file system), hidden, and named by the process so that two processes never share it. The
+// writers here give it the name `path` only once it exists (Hdf5Output) or is complete.
+[[nodiscard]] std::string staging_path(const std::string& path);
+
 // The run's output file. Layout (docs/output-format.md):
 //   /            attributes: format, thicket_version, git_commit, seed, status
 //   /scene       the resolved scene as YAML text
