@@ -2,9 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 
 #include "thicket/framework/config_error.hpp"
 #include "thicket/framework/hdf5_output.hpp"
+#include "thicket/framework/trigger.hpp"
 #include "thicket/framework/version.hpp"
 
 namespace thicket {
@@ -61,6 +64,35 @@ void check_run_settings(const Settings& scene, const RunOptions& options) {
   }
 }
 
+namespace {
+// A strain that the step cannot resolve would run 0 steps and still say `complete`; one that
+// takes more steps than a run can count would overflow the step counter. Both are refused
+// before the output file exists, at the key that sets the length.
+void check_run_length(const Settings& run, double strain, const PhysicsModule& physics) {
+  const StepRate rate{.timestep = physics.timestep(), .strain_per_step = physics.timestep() * physics.shear_rate()};
+  const auto text = [](double value) {
+    std::ostringstream out;
+    out << std::setprecision(6) << value;
+    return out.str();
+  };
+  const double span = strain - physics.clock().strain;
+  // Checked first: steps_to_strain cannot count more steps than an int64 holds.
+  constexpr double max_steps = 1e15;  // far below 2^63, and years of any run
+  if (span / rate.strain_per_step > max_steps) {
+    run.fail("strain",
+             "a run of at most " + text(max_steps) + " time steps (dt = " + text(rate.timestep) + " makes it " +
+                 text(span / rate.strain_per_step) + "; a larger integrator.timestep or a shorter run)",
+             text(strain));
+  }
+  if (steps_to_strain(strain, physics.clock(), rate) == 0) {
+    run.fail("strain",
+             "a strain of at least one time step beyond the start (dt x shear rate = " + text(rate.strain_per_step) +
+                 ", starting at strain " + text(physics.clock().strain) + ")",
+             text(strain));
+  }
+}
+}  // namespace
+
 SimulationRun::SimulationRun(const Scene& scene, const Registry& registry, RunOptions options)
     : scene_(scene), options_(std::move(options)) {
   const Settings& root = scene.root;
@@ -81,6 +113,7 @@ SimulationRun::SimulationRun(const Scene& scene, const Registry& registry, RunOp
   }
   check_run_settings(root, options_);
   physics_ = registry.make_physics(root);
+  if (length_.steps < 0) check_run_length(run, length_.strain, *physics_);
 }
 
 SimulationRun::~SimulationRun() = default;

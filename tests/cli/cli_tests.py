@@ -285,6 +285,19 @@ def no_command_writes_over_its_inputs_or_an_unasked_file(ctx):
     check(not leftovers, f"left beside the outputs: {leftovers}")
 
 
+def a_run_that_would_do_nothing_is_refused(ctx):
+    """A strain shorter than one step (or a step longer than the run) would run 0 steps and say
+    `complete`; a step so small that the count overflows likewise: both are located errors at
+    run.strain before any output exists."""
+    scene = ctx.small_scene("nothing.yaml", strain=0.05, observers="  []")
+    for override, expected in (("run.strain=1e-11", "at least one time step"),
+                               ("integrator.timestep=1e-25", "at most 1e+15 time steps")):
+        out = ctx.path("nothing.h5")
+        refused = ctx.run("run", scene, "-o", out, "--set", override, "--quiet", expect=1)
+        check("run.strain: expected a" in refused.stderr and expected in refused.stderr, refused.stderr)
+        check(not os.path.exists(out), f"{override}: an output file was made")
+
+
 def final(path, name):
     with h5py.File(path, "r") as f:
         return f["final"][name][:]
