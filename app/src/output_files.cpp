@@ -13,7 +13,6 @@ namespace fs = std::filesystem;
 
 void check_writable_output(const std::string& target, std::string_view role, bool overwrite,
                            const std::vector<CommandInput>& inputs) {
-  std::error_code error;
   const auto same_file = [](const std::string& a, const std::string& b) {
     // The same file under another name (a link, ./x), or the same name for a file not made yet.
     std::error_code a_error;
@@ -29,6 +28,7 @@ void check_writable_output(const std::string& target, std::string_view role, boo
                                ") of this command; choose another file");
     }
   }
+  std::error_code error;
   if (!overwrite && fs::exists(fs::symlink_status(target, error))) {
     throw std::runtime_error(std::string(role) + " file " + target +
                              " exists; pass --overwrite or choose another file (nothing was written)");

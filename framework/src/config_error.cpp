@@ -1,8 +1,15 @@
 #include "thicket/framework/config_error.hpp"
 
+#include <sstream>
 #include <utility>
 
 namespace thicket {
+
+std::string number_text(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
 namespace {
 
 // "FILE:LINE:COLUMN: key.path: expected EXPECTED, got GOT"; an unknown line or column and an

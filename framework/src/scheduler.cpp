@@ -12,10 +12,14 @@ Scheduler::Scheduler(PhysicsModule& physics, std::vector<ScheduledObserver> obse
                      std::function<void()> flush)
     : physics_(physics), observers_(std::move(observers)), observer_root_(observer_root), flush_(std::move(flush)) {}
 
+StepRate step_rate_of(const PhysicsModule& physics) {
+  return {.timestep = physics.timestep(), .strain_per_step = physics.shear_rate() * physics.timestep()};
+}
+
 RunOutcome Scheduler::run(const RunInfo& info, RunLength length, ProgressReporter* progress) {
   using clock_type = std::chrono::steady_clock;
   const auto started = clock_type::now();
-  const auto rate_now = [this] { return StepRate{physics_.timestep(), physics_.shear_rate() * physics_.timestep()}; };
+  const auto rate_now = [this] { return step_rate_of(physics_); };
 
   const std::int64_t start_step = physics_.clock().step;
   const double start_strain = physics_.clock().strain;

@@ -2,12 +2,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <iomanip>
-#include <sstream>
 
 #include "thicket/framework/config_error.hpp"
 #include "thicket/framework/hdf5_output.hpp"
-#include "thicket/framework/trigger.hpp"
 #include "thicket/framework/version.hpp"
 
 namespace thicket {
@@ -69,26 +66,23 @@ namespace {
 // takes more steps than a run can count would overflow the step counter. Both are refused
 // before the output file exists, at the key that sets the length.
 void check_run_length(const Settings& run, double strain, const PhysicsModule& physics) {
-  const StepRate rate{.timestep = physics.timestep(), .strain_per_step = physics.timestep() * physics.shear_rate()};
-  const auto text = [](double value) {
-    std::ostringstream out;
-    out << std::setprecision(6) << value;
-    return out.str();
-  };
+  const StepRate rate = step_rate_of(physics);
   const double span = strain - physics.clock().strain;
   // Checked first: steps_to_strain cannot count more steps than an int64 holds.
   constexpr double max_steps = 1e15;  // far below 2^63, and years of any run
   if (span / rate.strain_per_step > max_steps) {
     run.fail("strain",
-             "a run of at most " + text(max_steps) + " time steps (dt = " + text(rate.timestep) + " makes it " +
-                 text(span / rate.strain_per_step) + "; a larger integrator.timestep or a shorter run)",
-             text(strain));
+             "a run of at most " + number_text(max_steps) + " time steps (dt = " + number_text(rate.timestep) +
+                 " makes it " + number_text(span / rate.strain_per_step) +
+                 "; a larger integrator.timestep or a shorter run)",
+             number_text(strain));
   }
   if (steps_to_strain(strain, physics.clock(), rate) == 0) {
     run.fail("strain",
-             "a strain of at least one time step beyond the start (dt x shear rate = " + text(rate.strain_per_step) +
-                 ", starting at strain " + text(physics.clock().strain) + ")",
-             text(strain));
+             "a strain of at least one time step beyond the start (dt x shear rate = " +
+                 number_text(rate.strain_per_step) + ", starting at strain " + number_text(physics.clock().strain) +
+                 ")",
+             number_text(strain));
   }
 }
 }  // namespace

@@ -25,12 +25,6 @@ namespace {
 
 using Facts = std::vector<std::pair<std::string, std::string>>;
 
-std::string number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 // The particles before masses, the box they live in, and the key that set the box (for errors).
 struct InitialState {
   std::vector<ParticleSeed> seeds;
@@ -83,12 +77,12 @@ InitialState packed_state(const Settings& scene, const Settings& particles, Fact
       CompressedPacking compressed = CompressionPacker(seed).pack(per_sphere, state.box_size);
       centres = std::move(compressed.centres);
       packing = "growth from random insertion with FIRE relaxation, seed " + std::to_string(seed) +
-                ", largest overlap " + number(compressed.max_overlap_fraction) + " of a diameter";
+                ", largest overlap " + number_text(compressed.max_overlap_fraction) + " of a diameter";
     }
   } catch (const PackingError& error) {
     scene.fail("volume_fraction", "a volume fraction the packing reaches with seed " + std::to_string(seed) +
                                       " (try another seed or a lower volume_fraction)",
-               number(phi) + " (" + error.what() + ")");
+               number_text(phi) + " (" + error.what() + ")");
   }
   // Start in the imposed flow: the affine velocity and the fluid's rotation. Ids follow a
   // spatial order (slabs across the gradient, spatial_order.hpp), so that neighbours are near
@@ -178,8 +172,8 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
                              ? flow.real("stokes_number") * viscosity / (shear_rate * d_s * d_s)
                              : particles_settings.real("density");
   ParticleSystem particles = make_particles(initial.seeds, density);
-  facts.emplace_back("density", number(density));
-  if (shear_rate > 0.0) facts.emplace_back("stokes_number", number(density * shear_rate * d_s * d_s / viscosity));
+  facts.emplace_back("density", number_text(density));
+  if (shear_rate > 0.0) facts.emplace_back("stokes_number", number_text(density * shear_rate * d_s * d_s / viscosity));
 
   std::vector<std::unique_ptr<ForceTerm>> terms;
   TimescaleInputs scales_in;
@@ -226,7 +220,8 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
     parameters.gap_min = lubrication.real("gap_min");
     parameters.gap_max = lubrication.real("gap_max");
     if (!(parameters.gap_min < parameters.gap_max)) {
-      lubrication.fail("gap_min", "gap_min < gap_max (" + number(parameters.gap_max) + ")", number(parameters.gap_min));
+      lubrication.fail("gap_min", "gap_min < gap_max (" + number_text(parameters.gap_max) + ")",
+                       number_text(parameters.gap_min));
     }
     const double largest_radius = *std::max_element(particles.radius.begin(), particles.radius.end());
     auto term = std::make_unique<LubricationForce>(parameters, largest_radius);
@@ -249,18 +244,18 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
   const TimestepChoice choice = choose_timestep(scales, fixed, integrator.real("safety"));
   if (!fixed && choice.stable_limit && choice.timestep > *choice.stable_limit * (1.0 + 1e-12)) {
     integrator.fail("safety",
-                    "safety <= " + number(integrator.real("safety") * *choice.stable_limit / choice.timestep) +
-                        " (the auto step " + number(choice.timestep) + " would pass the stability limit " +
-                        number(*choice.stable_limit) + " set by the " + choice.stable_limit_scale + ")",
-                    number(integrator.real("safety")));
+                    "safety <= " + number_text(integrator.real("safety") * *choice.stable_limit / choice.timestep) +
+                        " (the auto step " + number_text(choice.timestep) + " would pass the stability limit " +
+                        number_text(*choice.stable_limit) + " set by the " + choice.stable_limit_scale + ")",
+                    number_text(integrator.real("safety")));
   }
   // A step written as the limit itself (e.g. 0.5 tau_v to six digits) is accepted: 1e-6 relative slack.
   if (fixed && choice.stable_limit && *fixed > *choice.stable_limit * (1.0 + 1e-6) &&
       !integrator.boolean("allow_unstable")) {
     integrator.fail("timestep",
-                    "timestep <= " + number(*choice.stable_limit) + " (the stability limit set by the " +
+                    "timestep <= " + number_text(*choice.stable_limit) + " (the stability limit set by the " +
                         choice.stable_limit_scale + "; use auto, a smaller step, or integrator.allow_unstable: true)",
-                    number(*fixed));
+                    number_text(*fixed));
   }
   const bool adaptive = choice.automatic && integrator.boolean("adapt");
   const AdaptiveTimestepSettings adaptive_settings{.ceiling = choice.timestep};
@@ -270,23 +265,25 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
                               const TimescaleInputs& inputs, const std::vector<Timescale>& model_scales,
                               const TimestepChoice& chosen) {
     std::vector<std::pair<std::string, std::string>> out;
-    for (const Timescale& scale : model_scales) out.emplace_back(scale.key, number(scale.value) + " (" + scale.name + ")");
+    for (const Timescale& scale : model_scales) {
+      out.emplace_back(scale.key, number_text(scale.value) + " (" + scale.name + ")");
+    }
     if (const std::optional<OverlapDamping> damping = overlap_damping(inputs)) {
       // Said because nothing else shows it: at a fixed Stokes number a stiffer k_n makes the
       // contacts bounce, and frictional flows then leave the overdamped limit.
       out.emplace_back("contact_damping",
-                       "damping ratio " + number(damping->damping_ratio) + ", restitution " +
-                           number(damping->restitution) +
+                       "damping ratio " + number_text(damping->damping_ratio) + ", restitution " +
+                           number_text(damping->restitution) +
                            " (two small spheres in overlap, damped by the lubrication at h_min, a contact dashpot "
                            "and the drag, as the scene has them; below about 0.5 stiff frictional contacts bounce "
                            "and the flow is not the overdamped one: docs/speed-accuracy.md, \"Inertia\")");
     }
-    out.emplace_back("timestep", number(chosen.timestep));
+    out.emplace_back("timestep", number_text(chosen.timestep));
     out.emplace_back("timestep_rule",
-                     chosen.automatic ? "auto: safety " + number(safety) + " x " + number(chosen.limiting_fraction) +
-                                            " x the " + chosen.limiting_scale +
+                     chosen.automatic ? "auto: safety " + number_text(safety) + " x " +
+                                            number_text(chosen.limiting_fraction) + " x the " + chosen.limiting_scale +
                                             (adaptive ? "; adapting: halved while a particle moves more than " +
-                                                            number(adaptive_settings.target_step_fraction) +
+                                                            number_text(adaptive_settings.target_step_fraction) +
                                                             " of its diameter per step relative to the flow, down "
                                                             "to 2^-" +
                                                             std::to_string(adaptive_settings.max_halvings) +
@@ -294,7 +291,7 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
                                                       : "")
                                       : "fixed");
     if (chosen.stable_limit) {
-      out.emplace_back("timestep_limit", number(*chosen.stable_limit) + " (" + chosen.stable_limit_scale + ")");
+      out.emplace_back("timestep_limit", number_text(*chosen.stable_limit) + " (" + chosen.stable_limit_scale + ")");
     }
     return out;
   };
@@ -336,9 +333,9 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
     const double start = solid / initial.box_size.prod();
     const double end = scene.real("volume_fraction");
     if (!(end > start)) {
-      scene.fail("volume_fraction", "a volume fraction above the initial state's " + number(start) +
+      scene.fail("volume_fraction", "a volume fraction above the initial state's " + number_text(start) +
                                         " (the compression only compresses)",
-                 number(end));
+                 number_text(end));
     }
     options.compression.emplace(initial.box_size, start, end, compression.real("rate"));
     final_box_size = options.compression->end_size();
@@ -347,11 +344,11 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
       const double end_strain = options.compression->end_strain();
       const Settings& run = scene.section("run");
       if (run.has("strain") && run.real("strain") < end_strain) {
-        run.fail("strain", "a run at least as long as the compression (to strain " + number(end_strain) + ")",
-                 number(run.real("strain")));
+        run.fail("strain", "a run at least as long as the compression (to strain " + number_text(end_strain) + ")",
+                 number_text(run.real("strain")));
       }
       check_observers_start_after(scene, end_strain,
-                                  "the compression to volume_fraction " + number(end) + " ends there");
+                                  "the compression to volume_fraction " + number_text(end) + " ends there");
     }
   }
   options.timestep = choice.timestep;
@@ -366,10 +363,10 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
     const double needed = 2.0 * (largest + lubrication_reach + options.neighbour_skin * d_s);
     if (final_box_size.minCoeff() < needed) {
       initial.box_owner->fail(initial.box_key,
-                              "a box at least " + number(needed) +
+                              "a box at least " + number_text(needed) +
                                   " wide (twice the largest diameter plus the lubrication reach and the neighbour "
                                   "skin) for periodic pair forces (use " + initial.box_remedy + ")",
-                              "smallest side " + number(final_box_size.minCoeff()) +
+                              "smallest side " + number_text(final_box_size.minCoeff()) +
                                   (scene.has("compression") ? " (after the compression)" : ""));
     }
   }

@@ -12,12 +12,6 @@
 namespace thicket::physics {
 namespace {
 
-std::string number(double value) {
-  std::ostringstream out;
-  out << value;
-  return out.str();
-}
-
 std::string vector_text(const Vec3& v) {
   std::ostringstream out;
   out << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
@@ -27,17 +21,17 @@ std::string vector_text(const Vec3& v) {
 void check_count(const Settings& scene, const Settings& particles) {
   if (!scene.has("volume_fraction")) {
     scene.fail("volume_fraction", "a volume_fraction (0 < phi <= " +
-                                      number(CompressionPacker::reachable_volume_fraction) +
+                                      number_text(CompressionPacker::reachable_volume_fraction) +
                                       ") to size the cube for particles.count",
                "none");
   }
   const double phi = scene.real("volume_fraction");
   if (phi > CompressionPacker::reachable_volume_fraction && !scene.has("compression")) {
     scene.fail("volume_fraction",
-               "volume_fraction <= " + number(CompressionPacker::reachable_volume_fraction) +
+               "volume_fraction <= " + number_text(CompressionPacker::reachable_volume_fraction) +
                    " (the growth packing jams near there; for denser states compress under shear with "
                    "compression: {start, rate}, or start from a sheared run's final state with particles.from)",
-               number(phi));
+               number_text(phi));
   }
   if (scene.has("box")) {
     scene.fail("box", "no box with particles.count (the cube follows from volume_fraction)", "a box");
@@ -62,8 +56,9 @@ void check_explicit(const Settings& scene, const Settings& particles) {
   for (const Settings& item : particles.sections("explicit")) {
     const Vec3 x = item.vector3("position");
     if ((x.array() < 0.0).any() || (x.array() >= size.array()).any()) {
-      item.fail("position", "a position inside the box [0, " + number(size.x()) + ") x [0, " + number(size.y()) +
-                                ") x [0, " + number(size.z()) + ")",
+      item.fail("position",
+                "a position inside the box [0, " + number_text(size.x()) + ") x [0, " + number_text(size.y()) +
+                    ") x [0, " + number_text(size.z()) + ")",
                 vector_text(x));
     }
   }
@@ -95,7 +90,7 @@ void check_compression(const Settings& scene, const Settings& particles) {
     if (compression.has("start")) {
       compression.fail("start", "no start with particles.from (the compression starts from that state's volume "
                                 "fraction)",
-                       number(compression.real("start")));
+                       number_text(compression.real("start")));
     }
     return;
   }
@@ -104,15 +99,15 @@ void check_compression(const Settings& scene, const Settings& particles) {
   }
   const double start = compression.real("start");
   if (!(start < phi)) {
-    compression.fail("start", "a start below volume_fraction " + number(phi), number(start));
+    compression.fail("start", "a start below volume_fraction " + number_text(phi), number_text(start));
   }
   const double end = (phi - start) / compression.real("rate");
   const Settings& run = scene.section("run");
   if (run.has("strain") && run.real("strain") < end) {
-    run.fail("strain", "a run at least as long as the compression (to strain " + number(end) + ")",
-             number(run.real("strain")));
+    run.fail("strain", "a run at least as long as the compression (to strain " + number_text(end) + ")",
+             number_text(run.real("strain")));
   }
-  check_observers_start_after(scene, end, "the compression to volume_fraction " + number(phi) + " ends there");
+  check_observers_start_after(scene, end, "the compression to volume_fraction " + number_text(phi) + " ends there");
 }
 
 void check_contact_stiffness(const Settings& scene) {
@@ -120,13 +115,13 @@ void check_contact_stiffness(const Settings& scene) {
   const Settings& contact = scene.section("forces").section("contact");
   if (contact.has("restitution") && contact.real("damping") > 0.0) {
     contact.fail("restitution", "either damping (a coefficient) or restitution, not both",
-                 "damping " + number(contact.real("damping")));
+                 "damping " + number_text(contact.real("damping")));
   }
   const bool automatic = contact.is_auto("stiffness");
   if (!automatic) {
     if (contact.has("auto_stiffness")) {
       contact.fail("auto_stiffness", "no auto_stiffness with a given stiffness (it is the rule of stiffness: auto)",
-                   "stiffness " + number(contact.real("stiffness")));
+                   "stiffness " + number_text(contact.real("stiffness")));
     }
     return;
   }
@@ -138,17 +133,19 @@ void check_contact_stiffness(const Settings& scene) {
   const Settings& rule = contact.section("auto_stiffness");
   const double smallest = rule.real("smallest");
   const double largest = rule.real("largest");
-  if (!(smallest <= largest)) rule.fail("smallest", "smallest <= largest (" + number(largest) + ")", number(smallest));
+  if (!(smallest <= largest)) {
+    rule.fail("smallest", "smallest <= largest (" + number_text(largest) + ")", number_text(smallest));
+  }
   const double initial = rule.real("initial");
   if (initial < smallest || initial > largest) {
-    rule.fail("initial", "an initial k_n within [smallest, largest] = [" + number(smallest) + ", " +
-                             number(largest) + "]",
-              number(initial));
+    rule.fail("initial", "an initial k_n within [smallest, largest] = [" + number_text(smallest) + ", " +
+                             number_text(largest) + "]",
+              number_text(initial));
   }
   const Settings& integrator = scene.section("integrator");
   if (!integrator.is_auto("timestep")) {
     integrator.fail("timestep", "timestep: auto with forces.contact.stiffness: auto (the step follows k_n)",
-                    number(integrator.real("timestep")));
+                    number_text(integrator.real("timestep")));
   }
   const double until = stiffness_settle_strain(scene);
   if (rule.has("until")) {
@@ -172,9 +169,9 @@ void check_observers_start_after(const Settings& scene, double strain, const std
     const double warm_up = warm_up_of(observer);
     // The same round-off slack as the triggers (1e-9 relative).
     if (warm_up >= strain * (1.0 - 1e-9)) continue;
-    const std::string expected = "a warm-up after: {strain: >= " + number(strain) + "} (" + why +
+    const std::string expected = "a warm-up after: {strain: >= " + number_text(strain) + "} (" + why +
                                  "; no observer may average while the model changes)";
-    if (observer.has("after")) observer.section("after").fail("strain", expected, number(warm_up));
+    if (observer.has("after")) observer.section("after").fail("strain", expected, number_text(warm_up));
     observer.fail("type", expected, "no warm-up");
   }
 }
@@ -224,7 +221,7 @@ void check_dem_scene(const Settings& scene) {
     }
     if (!(flow.real("shear_rate") > 0.0)) {
       flow.fail("stokes_number", "a flow.shear_rate > 0 with a Stokes number (St = rho gdot d_s^2 / eta_f)",
-                "shear_rate " + number(flow.real("shear_rate")));
+                "shear_rate " + number_text(flow.real("shear_rate")));
     }
   }
 }

@@ -14,6 +14,9 @@ struct SourceLocation {
 // A mistake in the scene. what() is the one-line message
 //   FILE:LINE:COLUMN: key.path: expected EXPECTED, got GOT
 // that the command line prints before exiting non-zero.
+// A number as the messages and facts write it: six significant digits, the stream's default.
+[[nodiscard]] std::string number_text(double value);
+
 class ConfigError : public std::runtime_error {
  public:
   ConfigError(SourceLocation where, std::string key_path, std::string expected, std::string got);

@@ -22,6 +22,9 @@ struct ScheduledObserver {
 };
 
 // When the run ends: after a number of steps, or at a strain.
+// The step and the strain one step adds, as the module stands now.
+[[nodiscard]] StepRate step_rate_of(const PhysicsModule& physics);
+
 struct RunLength {
   std::int64_t steps = -1;  // used when >= 0
   double strain = 0.0;      // used when steps < 0
