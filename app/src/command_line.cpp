@@ -19,6 +19,7 @@
 #include "thicket/app/output_files.hpp"
 #include "thicket/app/progress_bar.hpp"
 #include "thicket/app/scene_setup.hpp"
+#include "thicket/app/stop_signals.hpp"
 #include "thicket/app/sweep_command.hpp"
 #include "thicket/framework/component_docs.hpp"
 #include "thicket/framework/config_error.hpp"
@@ -39,7 +40,7 @@ constexpr const char* usage_text =
     "\n"
     "usage:\n"
     "  thicket run SCENE.yaml [-o OUT.h5] [--set key.path=value ...] [--summary FILE.yaml]\n"
-    "                         [--overwrite] [--quiet]\n"
+    "                         [--overwrite | --resume] [--checkpoint-seconds S] [--quiet]\n"
     "  thicket validate SCENE.yaml [--set key.path=value ...]\n"
     "  thicket list [--markdown] [--plugin LIB.so ...]\n"
     "  thicket graph OUT.h5 [--snapshot K|last] (--format graphml|dot -o FILE | --stats [--subnetwork S])\n"
@@ -102,12 +103,18 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
   std::vector<std::string> sets;
   std::string output;
   std::string summary_file;
+  CheckpointPolicy checkpoints;
   options.add_options()("help,h", "show this help")(
       "set", po::value(&sets)->composing(), "override a scene key: --set forces.contact.stiffness=2e4");
   if (!validate_only) {
     options.add_options()("output,o", po::value(&output), "output HDF5 file (default: output.file, or SCENE.h5)")(
         "summary", po::value(&summary_file), "write the run's figures as YAML to this file")(
-        "overwrite", "replace an existing output file")("quiet,q", "no progress output");
+        "overwrite", "replace an existing output file")(
+        "resume", "continue the run OUT.h5 holds from its checkpoint (same scene and --set options)")(
+        "checkpoint-seconds", po::value(&checkpoints.wall_seconds)->default_value(checkpoints.wall_seconds),
+        "write a checkpoint (OUT.checkpoint.h5) every S seconds of wall time (0: only when stopped)")(
+        "checkpoint-strain", po::value(&checkpoints.strain)->default_value(checkpoints.strain),
+        "also write one every X of strain (0: none)")("quiet,q", "no progress output");
   }
   std::string scene_file;
   const po::variables_map vm = parse_with_positional(arguments, options, scene_file);
@@ -131,6 +138,16 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
   run_options.output_path = default_output_path(scene, output);
   // validate writes nothing, so an existing output file is no reason to refuse the scene.
   run_options.overwrite = validate_only || vm.count("overwrite") != 0u || scene.root.section("output").boolean("overwrite");
+  run_options.resume = !validate_only && vm.count("resume") != 0u;
+  run_options.checkpoints = checkpoints;
+  if (run_options.resume && vm.count("overwrite") != 0u) {
+    err << "thicket run: --resume continues the output, --overwrite replaces it: give one\n";
+    return exit_bad_input;
+  }
+  if (!(checkpoints.wall_seconds >= 0.0) || !(checkpoints.strain >= 0.0)) {
+    err << "thicket run: --checkpoint-seconds and --checkpoint-strain must be >= 0\n";
+    return exit_bad_input;
+  }
   if (!validate_only) {
     // No output of a run may be one of its inputs, nor the summary its output; the summary
     // obeys --overwrite as the output file does.
@@ -138,10 +155,18 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
     const Settings& particles = scene.root.section("particles");
     if (particles.has("from")) inputs.push_back({particles.text("from"), "particles.from"});
     check_writable_output(run_options.output_path, "output", true, inputs);
+    if (run_options.resume) check_writable_output(checkpoint_path_of(run_options.output_path), "checkpoint", true, inputs);
     if (!summary_file.empty()) {
       inputs.push_back({run_options.output_path, "the output"});
-      check_writable_output(summary_file, "summary", run_options.overwrite, inputs);
+      // A resumed run replaces the summary its stopped part wrote.
+      check_writable_output(summary_file, "summary", run_options.overwrite || run_options.resume, inputs);
     }
+  }
+  // A stop asked for before the run starts (a sweep's parent already gone) is seen at its first chunk.
+  StopRequest stop;
+  if (!validate_only) {
+    stop_with_parent(stop);
+    run_options.stop = &stop;
   }
   // Validation prepares the run exactly as `run` does (physics, packing, observers), so
   // whatever `run` would refuse, `validate` refuses too; it only stops short of the output file.
@@ -159,7 +184,10 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
   const bool terminal = isatty(STDERR_FILENO) != 0;
   const ProgressStyle style = quiet ? ProgressStyle::none : (terminal ? ProgressStyle::bar : ProgressStyle::lines);
   auto progress = make_progress(style, err, run.end_strain(), run.physics().particle_count());
-  const RunReport report = run.execute(progress.get());
+  const RunReport report = [&] {
+    const StopOnSignals stop_on_signals(stop);
+    return run.execute(progress.get());
+  }();
 
   bool summary_written = true;
   if (!summary_file.empty()) {
@@ -171,10 +199,26 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
       summary_written = false;
     }
   }
+  if (report.outcome.stop_signal != 0 && !report.outcome.write_failed) {
+    err << "thicket: the run was stopped (signal " << report.outcome.stop_signal << ") at step "
+        << report.outcome.final_clock.step << "; " << run_options.output_path << " keeps everything so far";
+    if (report.checkpoint.empty()) {
+      err << " (no checkpoint: see its 'checkpoints' attribute)\n";
+    } else {
+      err << "; continue it with the same command and --resume (checkpoint " << report.checkpoint << ")\n";
+    }
+    if (!quiet) print_run_summary(out, report, run_options.output_path);
+    return exit_interrupted_base + report.outcome.stop_signal;
+  }
   if (!report.outcome.completed) {
-    err << "thicket: the run stopped: " << report.outcome.failure << "\n"
-        << "thicket: everything up to the last event is in " << run_options.output_path
-        << " (status attribute says why; the state at the failure is in /failed_state/)\n";
+    err << "thicket: the run stopped: " << report.outcome.failure << "\n";
+    if (report.outcome.write_failed) {
+      err << "thicket: " << run_options.output_path
+          << " keeps what its last successful flush wrote (its status says why, where it could still be written)\n";
+    } else {
+      err << "thicket: everything up to the last event is in " << run_options.output_path
+          << " (status attribute says why; the state at the failure is in /failed_state/)\n";
+    }
     if (!quiet) print_run_summary(out, report, run_options.output_path);
     return exit_run_failed;
   }

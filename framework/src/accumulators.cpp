@@ -103,4 +103,27 @@ std::vector<double> Histogram::density() const {
   return d;
 }
 
+void BlockedMean::write_checkpoint(Sink& state, std::string_view name) const {
+  state.write(name, std::span<const double>(values_), {values_.size()});
+}
+
+void BlockedMean::read_checkpoint(const StateReader& state, const std::string& name) { values_ = state.reals(name); }
+
+void Histogram::write_checkpoint(Sink& state) const {
+  state.write("counts", std::span<const double>(counts_), {counts_.size()});
+  write_value(state, "underflow", underflow_);
+  write_value(state, "overflow", overflow_);
+}
+
+void Histogram::read_checkpoint(const StateReader& state) {
+  std::vector<double> counts = state.reals("counts");
+  if (counts.size() != counts_.size()) {
+    throw std::runtime_error(state.path() + ": the checkpoint's histogram has " + std::to_string(counts.size()) +
+                             " bins, the scene's " + std::to_string(counts_.size()));
+  }
+  counts_ = std::move(counts);
+  underflow_ = state.real("underflow");
+  overflow_ = state.real("overflow");
+}
+
 }  // namespace thicket

@@ -30,6 +30,8 @@ class Handle {
   Handle& operator=(const Handle&) = delete;
 
   [[nodiscard]] hid_t get() const { return id_; }
+  // Gives up ownership (the caller closes the identifier, and can see the close fail).
+  hid_t release() { return std::exchange(id_, H5I_INVALID_HID); }
   void reset() {
     if (id_ >= 0) {
       // A failed close cannot be reported from a destructor; the data were flushed before.

@@ -281,4 +281,24 @@ double Hdf5Input::attribute_real(const std::string& object_path, const std::stri
   return value;
 }
 
+std::vector<std::string> Hdf5Input::child_groups(const std::string& group_path) const {
+  hdf5::QuietErrors quiet;
+  const hdf5::Location where{path_, group_path};
+  if (!exists(group_path)) throw std::runtime_error(path_ + ": has no group " + group_path);
+  const hdf5::GroupHandle group(where.check(H5Gopen2(file_->file.get(), group_path.c_str(), H5P_DEFAULT),
+                                            "cannot open as a group"));
+  struct Found {
+    std::vector<std::string> names;
+  } found;
+  const auto visit = [](hid_t parent, const char* name, const H5L_info_t* /*info*/, void* data) -> herr_t {
+    H5O_info_t object;
+    if (H5Oget_info_by_name2(parent, name, &object, H5O_INFO_BASIC, H5P_DEFAULT) < 0) return -1;
+    if (object.type == H5O_TYPE_GROUP) static_cast<Found*>(data)->names.emplace_back(name);
+    return 0;
+  };
+  hsize_t index = 0;
+  where.check(H5Literate(group.get(), H5_INDEX_NAME, H5_ITER_INC, &index, visit, &found), "cannot list");
+  return found.names;
+}
+
 }  // namespace thicket

@@ -430,36 +430,51 @@ std::string staging_path(const std::string& path) {
 
 Hdf5Output::Hdf5Output(const std::string& path, Mode mode) : path_(path) {
   hdf5::QuietErrors quiet;
-  if (mode == Mode::create_new && path_exists(path)) {
-    refuse_existing(path);
-  }
-  // The file is made beside the target and takes its name only once it exists (move_into_place):
-  // a creation that fails (a full disk, a missing folder) leaves the target as it was, and an
-  // overwrite never truncates a file that another run is writing (H5F_ACC_TRUNC on the target
-  // would empty it before finding the other run's lock).
-  // The default file-access properties keep the earliest file format: its superblock has no
-  // "file is open for writing" flag, so a file left by a killed run opens without h5clear.
-  const std::string fresh = staging_path(path);
   hdf5::PropertyListHandle access(H5Pcreate(H5P_FILE_ACCESS));
   disable_metadata_evictions(access.get());
-  hdf5::FileHandle file(H5Fcreate(fresh.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access.get()));
-  if (file.get() < 0) {
-    const std::string reason = hdf5::last_error_message();
-    std::error_code ignored;
-    const std::filesystem::path folder = std::filesystem::path(path).parent_path();
-    if (!folder.empty() && !path_exists(folder.string())) {
-      throw std::runtime_error("cannot create output file " + path + ": no folder " + folder.string());
+  hdf5::FileHandle file;
+  if (mode == Mode::resume) {
+    if (!path_exists(path)) throw std::runtime_error("cannot continue " + path + ": no such file");
+    // HDF5 takes the file's exclusive lock here, so a file another run still writes is refused.
+    file = hdf5::FileHandle(H5Fopen(path.c_str(), H5F_ACC_RDWR, access.get()));
+    if (file.get() < 0) {
+      throw std::runtime_error("cannot open " + path + " to continue it: " + hdf5::last_error_message() +
+                               " (is it open in another process?)");
     }
-    std::filesystem::remove(fresh, ignored);
-    throw std::runtime_error("cannot create output file " + path + ": " + reason);
-  }
-  try {
-    move_into_place(fresh, path, mode);
-  } catch (...) {
-    file.reset();
-    std::error_code ignored;
-    std::filesystem::remove(fresh, ignored);
-    throw;
+  } else {
+    if (mode == Mode::create_new && path_exists(path)) {
+      refuse_existing(path);
+    }
+    // The file is made beside the target and takes its name only once it exists (move_into_place):
+    // a creation that fails (a full disk, a missing folder) leaves the target as it was, and an
+    // overwrite never truncates a file that another run is writing (H5F_ACC_TRUNC on the target
+    // would empty it before finding the other run's lock).
+    // The default file-access properties keep the earliest file format: its superblock has no
+    // "file is open for writing" flag, so a file left by a killed run opens without h5clear.
+    const std::string fresh = staging_path(path);
+    file = hdf5::FileHandle(H5Fcreate(fresh.c_str(), H5F_ACC_EXCL, H5P_DEFAULT, access.get()));
+    if (file.get() < 0) {
+      const std::string reason = hdf5::last_error_message();
+      std::error_code ignored;
+      const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+      if (!folder.empty() && !path_exists(folder.string())) {
+        throw std::runtime_error("cannot create output file " + path + ": no folder " + folder.string());
+      }
+      std::filesystem::remove(fresh, ignored);
+      throw std::runtime_error("cannot create output file " + path + ": " + reason);
+    }
+    if (mode == Mode::staged) {
+      staged_path_ = fresh;
+    } else {
+      try {
+        move_into_place(fresh, path, mode);
+      } catch (...) {
+        file.reset();
+        std::error_code ignored;
+        std::filesystem::remove(fresh, ignored);
+        throw;
+      }
+    }
   }
   const hdf5::Location where{path, "/"};
   hdf5::GroupHandle root_group(where.check(H5Gopen2(file.get(), "/", H5P_DEFAULT), "cannot open"));
@@ -471,6 +486,98 @@ Hdf5Output::Hdf5Output(const std::string& path, Mode mode) : path_(path) {
 Hdf5Output::~Hdf5Output() {
   hdf5::QuietErrors quiet;
   file_.reset();
+  if (!staged_path_.empty()) {
+    std::error_code ignored;
+    std::filesystem::remove(staged_path_, ignored);
+  }
+}
+
+void Hdf5Output::commit() {
+  if (staged_path_.empty()) throw std::logic_error("Hdf5Output::commit: " + path_ + " is not a staged file");
+  flush();
+  {
+    hdf5::QuietErrors quiet;
+    file_->root.reset();
+    const hdf5::Location where{path_, "/"};
+    where.check(H5Fclose(file_->file.get()), "cannot close");
+    (void)file_->file.release();
+    file_.reset();
+  }
+  if (::rename(staged_path_.c_str(), path_.c_str()) != 0) {
+    const int error = errno;
+    throw std::runtime_error("cannot give " + staged_path_ + " the name " + path_ + ": " + std::strerror(error));
+  }
+  staged_path_.clear();
+}
+
+namespace {
+
+// Every dataset under `group` (recursively) whose first dimension is unlimited: the series.
+std::vector<SeriesExtent> list_series(hid_t file, const std::string& file_path, const std::string& group) {
+  const hdf5::Location where{file_path, group};
+  std::vector<SeriesExtent> found;
+  const htri_t exists = H5Lexists(file, group.c_str(), H5P_DEFAULT);
+  if (group != "/" && exists <= 0) return found;
+  struct Visit {
+    std::string prefix;
+    std::vector<SeriesExtent>* found;
+  } visit{group == "/" ? std::string("/") : group + "/", &found};
+  const auto each = [](hid_t parent, const char* name, const H5L_info_t* /*info*/, void* data) -> herr_t {
+    auto& state = *static_cast<Visit*>(data);
+    H5O_info_t object;
+    if (H5Oget_info_by_name2(parent, name, &object, H5O_INFO_BASIC, H5P_DEFAULT) < 0) return -1;
+    if (object.type != H5O_TYPE_DATASET) return 0;
+    const hdf5::DatasetHandle dataset(H5Dopen2(parent, name, H5P_DEFAULT));
+    if (dataset.get() < 0) return -1;
+    const hdf5::DataspaceHandle space(H5Dget_space(dataset.get()));
+    const int rank = H5Sget_simple_extent_ndims(space.get());
+    if (rank < 1 || rank > 2) return 0;
+    hsize_t dims[2] = {0, 0};
+    hsize_t max_dims[2] = {0, 0};
+    if (H5Sget_simple_extent_dims(space.get(), dims, max_dims) < 0) return -1;
+    if (max_dims[0] == H5S_UNLIMITED) state.found->push_back({state.prefix + name, dims[0]});
+    return 0;
+  };
+  const hdf5::GroupHandle opened(where.check(H5Gopen2(file, group.c_str(), H5P_DEFAULT), "cannot open"));
+  where.check(H5Lvisit(opened.get(), H5_INDEX_NAME, H5_ITER_INC, each, &visit), "cannot list the series");
+  std::sort(found.begin(), found.end(), [](const SeriesExtent& a, const SeriesExtent& b) { return a.dataset < b.dataset; });
+  return found;
+}
+
+}  // namespace
+
+std::vector<SeriesExtent> Hdf5Output::series_extents(const std::string& group) const {
+  hdf5::QuietErrors quiet;
+  return list_series(file_->file.get(), path_, group);
+}
+
+void Hdf5Output::restore_series_extents(const std::string& group, const std::vector<SeriesExtent>& extents) {
+  hdf5::QuietErrors quiet;
+  const hid_t file = file_->file.get();
+  std::map<std::string, std::uint64_t> wanted;
+  for (const SeriesExtent& extent : extents) wanted.emplace(extent.dataset, extent.rows);
+  for (const SeriesExtent& present : list_series(file, path_, group)) {
+    const hdf5::Location where{path_, present.dataset};
+    const auto listed = wanted.find(present.dataset);
+    if (listed == wanted.end()) {
+      where.check(H5Ldelete(file, present.dataset.c_str(), H5P_DEFAULT), "cannot remove a series begun after the checkpoint");
+      continue;
+    }
+    if (listed->second > present.rows) {
+      throw std::runtime_error(where.describe() + ": holds " + std::to_string(present.rows) + " rows, fewer than the " +
+                               std::to_string(listed->second) + " its checkpoint recorded (the file was damaged or changed)");
+    }
+    const hdf5::DatasetHandle dataset(where.check(H5Dopen2(file, present.dataset.c_str(), H5P_DEFAULT), "cannot open"));
+    const hdf5::DataspaceHandle space(where.check(H5Dget_space(dataset.get()), "cannot read the shape"));
+    hsize_t dims[2] = {0, 0};
+    where.check(H5Sget_simple_extent_dims(space.get(), dims, nullptr), "cannot read the shape");
+    dims[0] = listed->second;
+    where.check(H5Dset_extent(dataset.get(), dims), "cannot cut the series back");
+    wanted.erase(listed);
+  }
+  if (!wanted.empty()) {
+    throw std::runtime_error(path_ + ": " + wanted.begin()->first + " is missing, but its checkpoint recorded it");
+  }
 }
 
 Sink& Hdf5Output::root() { return *file_->root; }

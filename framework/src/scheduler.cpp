@@ -16,13 +16,47 @@ StepRate step_rate_of(const PhysicsModule& physics) {
   return {.timestep = physics.timestep(), .strain_per_step = physics.shear_rate() * physics.timestep()};
 }
 
-RunOutcome Scheduler::run(const RunInfo& info, RunLength length, ProgressReporter* progress) {
+void Scheduler::begin(const RunInfo& info) {
+  started_at_ = physics_.clock();
+  events_ = 0;
+  for (auto& scheduled : observers_) {
+    scheduled.observer->begin_run(info, observer_root_.group(scheduled.name));
+  }
+  flush_();
+}
+
+std::string Scheduler::not_resumable_because() const {
+  for (const auto& scheduled : observers_) {
+    if (!scheduled.observer->resumable()) return "observer '" + scheduled.name + "' keeps no checkpoint";
+  }
+  return {};
+}
+
+void Scheduler::write_checkpoint(Sink& state) const {
+  write_value(state, "events", events_);
+  Sink& start = state.group("started_at");
+  write_value(start, "step", started_at_.step);
+  write_value(start, "time", started_at_.time);
+  write_value(start, "strain", started_at_.strain);
+  Sink& observers = state.group("observers");
+  for (const auto& scheduled : observers_) scheduled.observer->write_checkpoint(observers.group(scheduled.name));
+}
+
+void Scheduler::read_checkpoint(const StateReader& state) {
+  events_ = state.integer("events");
+  const StateReader start = state.group("started_at");
+  started_at_ = Clock{.step = start.integer("step"), .time = start.real("time"), .strain = start.real("strain")};
+  const StateReader observers = state.group("observers");
+  for (auto& scheduled : observers_) scheduled.observer->read_checkpoint(observers.group(scheduled.name));
+}
+
+RunOutcome Scheduler::run(RunLength length, ProgressReporter* progress, const RunControl& control) {
   using clock_type = std::chrono::steady_clock;
   const auto started = clock_type::now();
   const auto rate_now = [this] { return step_rate_of(physics_); };
 
-  const std::int64_t start_step = physics_.clock().step;
-  const double start_strain = physics_.clock().strain;
+  const std::int64_t start_step = started_at_.step;
+  const double start_strain = started_at_.strain;
   // Steps left: a step count is exact; a strain is re-planned at the current step size, which
   // an adaptive module may change between chunks (PhysicsModule::advance).
   const auto steps_left = [&](const Clock& now, const StepRate& rate) {
@@ -33,11 +67,6 @@ RunOutcome Scheduler::run(const RunInfo& info, RunLength length, ProgressReporte
     const double span = length.strain - start_strain;
     return span > 0.0 ? (now.strain - start_strain) / span : 1.0;
   };
-
-  for (auto& scheduled : observers_) {
-    scheduled.observer->begin_run(info, observer_root_.group(scheduled.name));
-  }
-  flush_();
 
   RunOutcome outcome;
   // Progress is reported between chunks; a chunk aims at ~0.25 s of wall time so the bar
@@ -84,17 +113,33 @@ RunOutcome Scheduler::run(const RunInfo& info, RunLength length, ProgressReporte
           sink.append("time", after.time);
         }
         flush_();
-        ++outcome.events;
+        ++events_;
       }
       if (progress != nullptr) {
         progress->update(after, fraction_done(after));
       }
+      if (control.after_chunk) control.after_chunk(after);
+      // A stop asked for in the last chunk finds nothing left to stop: the run is complete.
+      if (control.stop != nullptr && control.stop->requested() && steps_left(after, rate_now()) > 0) {
+        outcome.stop_signal = control.stop->signal_number();
+        break;
+      }
     }
-    outcome.completed = true;
+    outcome.completed = outcome.stop_signal == 0;
   } catch (const SimulationError& error) {
     outcome.failure = error.what();
-    flush_();
+    try {
+      flush_();
+    } catch (const std::exception& flush_error) {
+      outcome.failure += std::string("; writing the output failed too: ") + flush_error.what();
+      outcome.write_failed = true;
+    }
+  } catch (const std::exception& error) {
+    // The output (or a checkpoint) could not be written: a full disk, an I/O error.
+    outcome.failure = std::string("writing the output failed: ") + error.what();
+    outcome.write_failed = true;
   }
+  outcome.events = events_;
   outcome.final_clock = physics_.clock();
   outcome.wall_seconds = std::chrono::duration<double>(clock_type::now() - started).count();
   if (progress != nullptr) progress->finish(outcome.final_clock);

@@ -190,4 +190,15 @@ void CoordinationObserver::end_run(Sink& sink, Summary& summary, const std::stri
   statistics_.write(sink, summary, prefix);
 }
 
+void CoordinationObserver::write_checkpoint(Sink& state) const {
+  write_value(state, "species_count", species_count_ ? static_cast<std::int64_t>(*species_count_) : std::int64_t{-1});
+  statistics_.write_checkpoint(state.group("statistics"));
+}
+
+void CoordinationObserver::read_checkpoint(const StateReader& state) {
+  const std::int64_t species = state.integer("species_count");
+  species_count_ = species < 0 ? std::nullopt : std::optional<std::size_t>(static_cast<std::size_t>(species));
+  statistics_.read_checkpoint(state.group("statistics"));
+}
+
 }  // namespace thicket::observers

@@ -30,4 +30,16 @@ std::vector<double> DensityEnsemble::standard_deviation() const {
   return deviation;
 }
 
+void DensityEnsemble::write_checkpoint(Sink& state) const {
+  write_value(state, "count", count_);
+  state.write("mean", std::span<const double>(mean_), {mean_.size()});
+  state.write("squared_deviations", std::span<const double>(squared_deviations_), {squared_deviations_.size()});
+}
+
+void DensityEnsemble::read_checkpoint(const StateReader& state) {
+  count_ = state.integer("count");
+  mean_ = state.reals("mean");
+  squared_deviations_ = state.reals("squared_deviations");
+}
+
 }  // namespace thicket::observers

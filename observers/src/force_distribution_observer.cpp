@@ -289,4 +289,28 @@ void ForceDistributionObserver::end_run(Sink& sink, Summary& summary, const std:
   }
 }
 
+void ForceDistributionObserver::write_checkpoint(Sink& state) const {
+  state.write("observed_forces", std::span<const double>(observed_forces_), {observed_forces_.size()});
+  const std::vector<std::int64_t> starts(snapshot_starts_.begin(), snapshot_starts_.end());
+  state.write("snapshot_starts", std::span<const std::int64_t>(starts), {starts.size()});
+  normal_densities_.write_checkpoint(state.group("normal_densities"));
+  tangential_densities_.write_checkpoint(state.group("tangential_densities"));
+  for (std::size_t s = 0; s < state_count; ++s) {
+    state_densities_[s].write_checkpoint(state.group("state_densities_" + std::to_string(s)));
+  }
+  statistics_.write_checkpoint(state.group("statistics"));
+}
+
+void ForceDistributionObserver::read_checkpoint(const StateReader& state) {
+  observed_forces_ = state.reals("observed_forces");
+  snapshot_starts_.clear();
+  for (const std::int64_t start : state.integers("snapshot_starts")) snapshot_starts_.push_back(static_cast<std::size_t>(start));
+  normal_densities_.read_checkpoint(state.group("normal_densities"));
+  tangential_densities_.read_checkpoint(state.group("tangential_densities"));
+  for (std::size_t s = 0; s < state_count; ++s) {
+    state_densities_[s].read_checkpoint(state.group("state_densities_" + std::to_string(s)));
+  }
+  statistics_.read_checkpoint(state.group("statistics"));
+}
+
 }  // namespace thicket::observers

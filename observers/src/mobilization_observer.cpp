@@ -104,4 +104,14 @@ void MobilizationObserver::end_run(Sink& sink, Summary& summary, const std::stri
   statistics_.write(sink, summary, prefix);
 }
 
+void MobilizationObserver::write_checkpoint(Sink& state) const {
+  write_value(state, "first_snapshot", std::int64_t{first_snapshot_ ? 1 : 0});
+  statistics_.write_checkpoint(state.group("statistics"));
+}
+
+void MobilizationObserver::read_checkpoint(const StateReader& state) {
+  first_snapshot_ = state.integer("first_snapshot") != 0;
+  statistics_.read_checkpoint(state.group("statistics"));
+}
+
 }  // namespace thicket::observers

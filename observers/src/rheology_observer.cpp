@@ -85,4 +85,8 @@ void RheologyObserver::end_run(Sink& sink, Summary& summary, const std::string& 
   statistics_.write(sink, summary, prefix);
 }
 
+void RheologyObserver::write_checkpoint(Sink& state) const { statistics_.write_checkpoint(state); }
+
+void RheologyObserver::read_checkpoint(const StateReader& state) { statistics_.read_checkpoint(state); }
+
 }  // namespace thicket::observers

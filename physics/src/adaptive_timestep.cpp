@@ -74,4 +74,31 @@ void write_timestep_changes(Sink& group, std::span<const TimestepChange> changes
   group.write("step_fraction", std::span<const double>(fraction), {n});
 }
 
+void AdaptiveTimestep::write_checkpoint(Sink& state) const {
+  write_value(state, "ceiling", settings_.ceiling);
+  write_value(state, "halvings", std::int64_t{halvings_});
+  write_value(state, "last_change_step", last_change_step_);
+  std::vector<double> rows;
+  for (const TimestepChange& change : changes_) {
+    rows.insert(rows.end(), {static_cast<double>(change.clock.step), change.clock.time, change.clock.strain,
+                             change.from, change.to, change.step_fraction});
+  }
+  state.write("changes", std::span<const double>(rows), {changes_.size(), 6});
+}
+
+void AdaptiveTimestep::read_checkpoint(const StateReader& state) {
+  settings_.ceiling = state.real("ceiling");
+  halvings_ = static_cast<int>(state.integer("halvings"));
+  last_change_step_ = state.integer("last_change_step");
+  const std::vector<double> rows = state.reals("changes");
+  if (rows.size() % 6 != 0) throw std::runtime_error(state.path() + "/changes: not rows of 6 values");
+  changes_.clear();
+  for (std::size_t r = 0; r < rows.size(); r += 6) {
+    changes_.push_back({.clock = {.step = static_cast<std::int64_t>(rows[r]), .time = rows[r + 1], .strain = rows[r + 2]},
+                        .from = rows[r + 3],
+                        .to = rows[r + 4],
+                        .step_fraction = rows[r + 5]});
+  }
+}
+
 }  // namespace thicket::physics

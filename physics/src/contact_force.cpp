@@ -1,5 +1,7 @@
 #include "thicket/physics/contact_force.hpp"
 
+#include "thicket/framework/vector_datasets.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -388,6 +390,34 @@ void ContactForce::check_bounds(const BlowUpGuard& guard, const ParticleSystem& 
   if (!deepest) return;
   guard.check_overlap(particles.id[deepest->i], particles.id[deepest->j], deepest->overlap,
                       2.0 * std::min(particles.radius[deepest->i], particles.radius[deepest->j]));
+}
+
+void ContactForce::write_checkpoint(Sink& state, const ParticleSystem& particles) const {
+  write_value(state, "stiffness", parameters_.stiffness);
+  const std::vector<TangentialSpring> springs = tangential_springs(particles);
+  std::vector<std::int64_t> ids;
+  std::vector<Vec3> stretch;
+  for (const TangentialSpring& spring : springs) {
+    ids.insert(ids.end(), {static_cast<std::int64_t>(spring.id_i), static_cast<std::int64_t>(spring.id_j)});
+    stretch.push_back(spring.stretch);
+  }
+  state.write("spring_ids", std::span<const std::int64_t>(ids), {springs.size(), 2});
+  write_vectors(state, "spring_stretch", stretch);
+}
+
+void ContactForce::read_checkpoint(const StateReader& state) {
+  // The stiffness first: set_stiffness rescales the springs it holds, and the restored ones are
+  // already those of the restored k_n.
+  set_stiffness(state.real("stiffness"));
+  const std::vector<std::int64_t> ids = state.integers("spring_ids");
+  const std::vector<Vec3> stretch = state.vectors("spring_stretch");
+  if (ids.size() != 2 * stretch.size()) throw std::runtime_error(state.path() + ": the springs' ids and stretches disagree");
+  std::vector<TangentialSpring> springs(stretch.size());
+  for (std::size_t s = 0; s < springs.size(); ++s) {
+    springs[s] = {static_cast<std::uint64_t>(ids[2 * s]), static_cast<std::uint64_t>(ids[2 * s + 1]), stretch[s]};
+  }
+  // Found again by ids at the next add_forces, as after a neighbour-list rebuild.
+  restore_springs(springs);
 }
 
 }  // namespace thicket::physics

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "thicket/framework/simulation_error.hpp"
+#include "thicket/framework/vector_datasets.hpp"
 #include "thicket/physics/final_state.hpp"
 #include "thicket/physics/fluid_stress.hpp"
 
@@ -354,6 +355,87 @@ std::vector<std::pair<std::string, std::string>> DemModule::facts() const {
   facts.emplace_back("threads", std::to_string(buffers_.threads()) +
                                     " (OpenMP; bitwise reproducible for a fixed thread count)");
   return facts;
+}
+
+void DemModule::write_checkpoint(Sink& state) const {
+  Sink& particles = state.group("particles");
+  const std::size_t n = particles_.size();
+  const std::vector<std::int64_t> ids(particles_.id.begin(), particles_.id.end());
+  const std::vector<std::int64_t> species(particles_.species.begin(), particles_.species.end());
+  particles.write("id", std::span<const std::int64_t>(ids), {n});
+  particles.write("species", std::span<const std::int64_t>(species), {n});
+  particles.write("radius", std::span<const double>(particles_.radius), {n});
+  particles.write("mass", std::span<const double>(particles_.mass), {n});
+  particles.write("inertia", std::span<const double>(particles_.inertia), {n});
+  write_vectors(particles, "position", particles_.position);
+  write_vectors(particles, "velocity", particles_.velocity);
+  write_vectors(particles, "angular_velocity", particles_.angular_velocity);
+  write_vectors(particles, "force", particles_.force);
+  write_vectors(particles, "torque", particles_.torque);
+  box_.write_checkpoint(state.group("box"));
+  if (neighbours_) neighbours_->write_checkpoint(state.group("neighbours"));
+  Sink& terms = state.group("terms");
+  for (std::size_t t = 0; t < terms_.size(); ++t) {
+    terms_[t]->write_checkpoint(terms.group(std::to_string(t) + "_" + std::string(terms_[t]->name())), particles_);
+  }
+  Sink& clock = state.group("clock");
+  write_value(clock, "step", clock_.step);
+  write_value(clock, "time", clock_.time);
+  write_value(clock, "strain", clock_.strain);
+  write_value(clock, "step_base", step_base_);
+  write_value(clock, "time_base", time_base_);
+  write_value(state, "timestep", integrator_.timestep());
+  write_value(state, "last_step_fraction", last_step_fraction_);
+  write_value(state, "solid_volume", solid_volume_);
+  if (adaptive_) adaptive_->write_checkpoint(state.group("adaptive_timestep"));
+  if (stiffness_rule_) stiffness_rule_->write_checkpoint(state.group("stiffness_rule"));
+  state.write("timestep_after_stiffness_change", std::span<const double>(timestep_after_stiffness_change_),
+              {timestep_after_stiffness_change_.size()});
+}
+
+void DemModule::read_checkpoint(const StateReader& state) {
+  const StateReader particles = state.group("particles");
+  const std::vector<std::int64_t> ids = particles.integers("id");
+  const std::size_t n = ids.size();
+  if (n != particles_.size()) {
+    throw std::runtime_error(state.path() + ": the checkpoint holds " + std::to_string(n) + " particles, the scene " +
+                             std::to_string(particles_.size()));
+  }
+  ParticleSystem restored;
+  restored.id.assign(ids.begin(), ids.end());
+  for (const std::int64_t species : particles.integers("species")) restored.species.push_back(static_cast<std::uint8_t>(species));
+  restored.radius = particles.reals("radius");
+  restored.mass = particles.reals("mass");
+  restored.inertia = particles.reals("inertia");
+  restored.position = particles.vectors("position");
+  restored.velocity = particles.vectors("velocity");
+  restored.angular_velocity = particles.vectors("angular_velocity");
+  restored.force = particles.vectors("force");
+  restored.torque = particles.vectors("torque");
+  for (const std::size_t size : {restored.species.size(), restored.radius.size(), restored.mass.size(),
+                                 restored.inertia.size(), restored.position.size(), restored.velocity.size(),
+                                 restored.angular_velocity.size(), restored.force.size(), restored.torque.size()}) {
+    if (size != n) throw std::runtime_error(state.path() + "/particles: the arrays disagree on the number of particles");
+  }
+  particles_ = std::move(restored);
+  box_.read_checkpoint(state.group("box"));
+  if (neighbours_) neighbours_->read_checkpoint(state.group("neighbours"));
+  const StateReader terms = state.group("terms");
+  for (std::size_t t = 0; t < terms_.size(); ++t) {
+    const std::string name = std::to_string(t) + "_" + std::string(terms_[t]->name());
+    if (!terms.has(name)) throw std::runtime_error(terms.path() + ": has no state of force term " + name);
+    terms_[t]->read_checkpoint(terms.group(name));
+  }
+  const StateReader clock = state.group("clock");
+  clock_ = Clock{.step = clock.integer("step"), .time = clock.real("time"), .strain = clock.real("strain")};
+  step_base_ = clock.integer("step_base");
+  time_base_ = clock.real("time_base");
+  integrator_.set_timestep(state.real("timestep"));
+  last_step_fraction_ = state.real("last_step_fraction");
+  solid_volume_ = state.real("solid_volume");
+  if (adaptive_) adaptive_->read_checkpoint(state.group("adaptive_timestep"));
+  if (stiffness_rule_) stiffness_rule_->read_checkpoint(state.group("stiffness_rule"));
+  timestep_after_stiffness_change_ = state.reals("timestep_after_stiffness_change");
 }
 
 }  // namespace thicket::physics

@@ -76,4 +76,22 @@ void LeesEdwardsBox::wrap(Vec3& position, Vec3& velocity) const {
   position.z() = wrap_coordinate(position.z(), size_.z());
 }
 
+void LeesEdwardsBox::write_checkpoint(Sink& state) const {
+  const double size[3] = {size_.x(), size_.y(), size_.z()};
+  state.write("size", std::span<const double>(size), {3});
+  write_value(state, "offset", offset_);
+  write_value(state, "travelled_shift", travelled_shift_);
+}
+
+void LeesEdwardsBox::read_checkpoint(const StateReader& state) {
+  const std::vector<double> size = state.reals("size");
+  if (size.size() != 3) throw std::runtime_error(state.path() + "/size: does not hold 3 values");
+  size_ = Vec3(size[0], size[1], size[2]);
+  offset_ = state.real("offset");
+  travelled_shift_ = state.real("travelled_shift");
+  if (!std::isfinite(offset_) || !std::isfinite(travelled_shift_) || !(size_.minCoeff() > 0.0)) {
+    throw std::runtime_error(state.path() + ": the checkpoint's box is not finite and positive");
+  }
+}
+
 }  // namespace thicket::physics

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "thicket/framework/vector_datasets.hpp"
 #include "thicket/physics/cell_grid.hpp"
 #include "thicket/physics/pair_force_buffers.hpp"  // min_particles_per_parallel_loop
 
@@ -99,6 +100,42 @@ bool NeighbourList::needs_rebuild(const LeesEdwardsBox& box) const {
 
 PairFrame NeighbourList::frame(const LeesEdwardsBox& box) const {
   return {box.size(), offset_at_build_ + (box.travelled_shift() - shift_at_build_), box.image_velocity().x()};
+}
+
+
+void NeighbourList::write_checkpoint(Sink& state) const {
+  std::vector<std::int64_t> pairs;
+  pairs.reserve(5 * pairs_.size());
+  for (const NeighbourPair& pair : pairs_) {
+    pairs.insert(pairs.end(), {pair.i, pair.j, pair.image[0], pair.image[1], pair.image[2]});
+  }
+  state.write("pairs", std::span<const std::int64_t>(pairs), {pairs_.size(), 5});
+  write_vectors(state, "displacement", displacement_);
+  const std::vector<double> reals{cutoff_, max_displacement_, offset_at_build_, shift_at_build_, scale_since_build_};
+  state.write("reals", std::span<const double>(reals), {reals.size()});
+  write_value(state, "built", std::int64_t{built_ ? 1 : 0});
+  write_value(state, "builds", builds_);
+}
+
+void NeighbourList::read_checkpoint(const StateReader& state) {
+  const std::vector<std::int64_t> pairs = state.integers("pairs");
+  const std::vector<double> reals = state.reals("reals");
+  if (pairs.size() % 5 != 0 || reals.size() != 5) throw std::runtime_error(state.path() + ": not a neighbour list's checkpoint");
+  pairs_.clear();
+  pairs_.reserve(pairs.size() / 5);
+  for (std::size_t r = 0; r < pairs.size(); r += 5) {
+    pairs_.push_back({static_cast<std::uint32_t>(pairs[r]), static_cast<std::uint32_t>(pairs[r + 1]),
+                      {static_cast<std::int8_t>(pairs[r + 2]), static_cast<std::int8_t>(pairs[r + 3]),
+                       static_cast<std::int8_t>(pairs[r + 4])}});
+  }
+  displacement_ = state.vectors("displacement");
+  cutoff_ = reals[0];
+  max_displacement_ = reals[1];
+  offset_at_build_ = reals[2];
+  shift_at_build_ = reals[3];
+  scale_since_build_ = reals[4];
+  built_ = state.integer("built") != 0;
+  builds_ = state.integer("builds");
 }
 
 }  // namespace thicket::physics

@@ -193,4 +193,73 @@ void write_stiffness_history(Sink& group, const StiffnessRule& rule) {
   group.write("window_strain", std::span<const double>(covered), {n});
 }
 
+
+namespace {
+// An optional number as {present, value}.
+std::vector<double> optional_pair(const std::optional<double>& value) { return {value ? 1.0 : 0.0, value.value_or(0.0)}; }
+std::optional<double> read_optional(const StateReader& state, const std::string& name) {
+  const std::vector<double> pair = state.reals(name);
+  if (pair.size() != 2) throw std::runtime_error(state.path() + "/" + name + ": not {present, value}");
+  return pair[0] != 0.0 ? std::optional<double>(pair[1]) : std::nullopt;
+}
+void write_reals(Sink& state, std::string_view name, const std::vector<double>& values) {
+  state.write(name, std::span<const double>(values), {values.size()});
+}
+}  // namespace
+
+void StiffnessRule::write_checkpoint(Sink& state) const {
+  write_reals(state, "reals", {stiffness_, window_start_strain_, statistic_sum_, bounded_wanted_, reference_stiffness_});
+  const std::vector<std::int64_t> integers{steps_in_window_, window_steps_, windows_, measured_windows_,
+                                           settled_ ? 1 : 0, bounded_ ? 1 : 0, jammed_ ? 1 : 0};
+  state.write("integers", std::span<const std::int64_t>(integers), {integers.size()});
+  write_reals(state, "last_measured", optional_pair(last_measured_));
+  write_reals(state, "response_exponent", optional_pair(response_exponent_));
+  write_reals(state, "reference_measured", optional_pair(reference_measured_));
+  std::vector<double> loads;
+  for (const WindowLoad& load : loads_) loads.insert(loads.end(), {load.load, load.stiffness});
+  state.write("loads", std::span<const double>(loads), {loads_.size(), 2});
+  std::vector<double> changes;
+  for (const StiffnessChange& change : changes_) {
+    changes.insert(changes.end(), {static_cast<double>(change.clock.step), change.clock.time, change.clock.strain,
+                                   change.from, change.to, change.measured, change.window_strain});
+  }
+  state.write("changes", std::span<const double>(changes), {changes_.size(), 7});
+}
+
+void StiffnessRule::read_checkpoint(const StateReader& state) {
+  const std::vector<double> reals = state.reals("reals");
+  const std::vector<std::int64_t> integers = state.integers("integers");
+  const std::vector<double> loads = state.reals("loads");
+  const std::vector<double> changes = state.reals("changes");
+  if (reals.size() != 5 || integers.size() != 7 || loads.size() % 2 != 0 || changes.size() % 7 != 0) {
+    throw std::runtime_error(state.path() + ": not the stiffness rule's checkpoint layout");
+  }
+  stiffness_ = reals[0];
+  window_start_strain_ = reals[1];
+  statistic_sum_ = reals[2];
+  bounded_wanted_ = reals[3];
+  reference_stiffness_ = reals[4];
+  steps_in_window_ = integers[0];
+  window_steps_ = integers[1];
+  windows_ = integers[2];
+  measured_windows_ = integers[3];
+  settled_ = integers[4] != 0;
+  bounded_ = integers[5] != 0;
+  jammed_ = integers[6] != 0;
+  last_measured_ = read_optional(state, "last_measured");
+  response_exponent_ = read_optional(state, "response_exponent");
+  reference_measured_ = read_optional(state, "reference_measured");
+  loads_.clear();
+  for (std::size_t r = 0; r < loads.size(); r += 2) loads_.push_back({loads[r], loads[r + 1]});
+  changes_.clear();
+  for (std::size_t r = 0; r < changes.size(); r += 7) {
+    changes_.push_back({.clock = {.step = static_cast<std::int64_t>(changes[r]), .time = changes[r + 1],
+                                  .strain = changes[r + 2]},
+                        .from = changes[r + 3],
+                        .to = changes[r + 4],
+                        .measured = changes[r + 5],
+                        .window_strain = changes[r + 6]});
+  }
+}
+
 }  // namespace thicket::physics

@@ -90,7 +90,8 @@ struct Fixture {
 TEST(Scheduler, StepsExactlyToEachEventAndSharesOneSnapshot) {
   Fixture f;
   Scheduler scheduler = f.make();
-  const RunOutcome outcome = scheduler.run(RunInfo{}, RunLength{.steps = 100}, nullptr);
+  scheduler.begin(RunInfo{});
+  const RunOutcome outcome = scheduler.run(RunLength{.steps = 100}, nullptr);
   EXPECT_TRUE(outcome.completed);
   EXPECT_EQ(outcome.final_clock.step, 100);
   EXPECT_EQ(f.a_steps, (std::vector<std::int64_t>{30, 60, 90}));
@@ -115,7 +116,8 @@ TEST(Scheduler, StepsExactlyToEachEventAndSharesOneSnapshot) {
 TEST(Scheduler, RunsToAStrain) {
   Fixture f;
   Scheduler scheduler = f.make();
-  const RunOutcome outcome = scheduler.run(RunInfo{}, RunLength{.steps = -1, .strain = 0.5}, nullptr);
+  scheduler.begin(RunInfo{});
+  const RunOutcome outcome = scheduler.run(RunLength{.steps = -1, .strain = 0.5}, nullptr);
   EXPECT_EQ(outcome.final_clock.step, 50);
   EXPECT_EQ(f.b_steps, (std::vector<std::int64_t>{25, 50}));
 }
@@ -124,7 +126,8 @@ TEST(Scheduler, ABlowUpIsCaughtAndEverythingBeforeItKept) {
   Fixture f;
   f.physics.fail_at = 70;
   Scheduler scheduler = f.make();
-  const RunOutcome outcome = scheduler.run(RunInfo{}, RunLength{.steps = 100}, nullptr);
+  scheduler.begin(RunInfo{});
+  const RunOutcome outcome = scheduler.run(RunLength{.steps = 100}, nullptr);
   EXPECT_FALSE(outcome.completed);
   EXPECT_NE(outcome.failure.find("particle 1"), std::string::npos);
   EXPECT_EQ(f.a_steps, (std::vector<std::int64_t>{30, 60}));
@@ -205,7 +208,8 @@ TEST(Scheduler, StrainEventsAndTheEndFollowAChangingStepSize) {
   std::vector<ScheduledObserver> observers;
   observers.push_back({"b", std::make_unique<RecordingObserver>(Need::contacts, &seen), every_strain(0.25)});
   Scheduler scheduler(physics, std::move(observers), root, [&root] { root.flush(); });
-  const RunOutcome outcome = scheduler.run(RunInfo{}, RunLength{.steps = -1, .strain = 1.0}, nullptr);
+  scheduler.begin(RunInfo{});
+  const RunOutcome outcome = scheduler.run(RunLength{.steps = -1, .strain = 1.0}, nullptr);
   EXPECT_TRUE(outcome.completed);
   EXPECT_EQ(seen, expected);
   EXPECT_EQ(outcome.final_clock.step, end_step);

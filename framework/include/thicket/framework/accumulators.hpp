@@ -3,6 +3,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "thicket/framework/sink.hpp"
+#include "thicket/framework/state_reader.hpp"
+
 namespace thicket {
 
 // The mean of a correlated time series with its standard error from blocking
@@ -18,6 +21,9 @@ class BlockedMean {
   // NaN with fewer than 2 samples.
   [[nodiscard]] double standard_error() const;
   [[nodiscard]] const std::vector<double>& values() const { return values_; }
+  // A checkpoint's dataset `name`: the values so far (the mean and its error follow from them).
+  void write_checkpoint(Sink& state, std::string_view name) const;
+  void read_checkpoint(const StateReader& state, const std::string& name);
 
  private:
   std::vector<double> values_;
@@ -39,6 +45,9 @@ class Histogram {
   [[nodiscard]] double overflow() const { return overflow_; }
   // counts / (total * bin width): integrates to the in-range fraction.
   [[nodiscard]] std::vector<double> density() const;
+  // A checkpoint's group: the counts and the under/overflow (the bins are the scene's).
+  void write_checkpoint(Sink& state) const;
+  void read_checkpoint(const StateReader& state);
 
  private:
   Histogram(std::vector<double> edges, bool log);

@@ -21,10 +21,22 @@ namespace thicket {
 //   /final/      the final configuration (id, position, diameter, velocity, ...)
 // Written with the oldest HDF5 file format so a process killed between flushes leaves a
 // file that h5py can open with everything up to the last flush.
+// One extendable series of a file and its number of rows (a checkpoint records them, so that a
+// resumed run cuts the series back to where the checkpoint stood).
+struct SeriesExtent {
+  std::string dataset;  // absolute path in the file
+  std::uint64_t rows = 0;
+};
+
 class Hdf5Output {
  public:
-  enum class Mode { create_new, overwrite };
-  // Throws std::runtime_error if the file exists and mode is create_new, or cannot be created.
+  // create_new: a new file; overwrite: a new file that replaces an existing one (not one that
+  // another process holds); resume: the existing file, opened for writing, to continue it;
+  // staged: a new file written beside `path` that takes the name only at commit() (a
+  // checkpoint: the previous one stays whole until the new one is).
+  enum class Mode { create_new, overwrite, resume, staged };
+  // Throws std::runtime_error if the file exists and mode is create_new, or cannot be created
+  // (or, for resume, opened for writing).
   Hdf5Output(const std::string& path, Mode mode);
   ~Hdf5Output();
   Hdf5Output(const Hdf5Output&) = delete;
@@ -34,9 +46,20 @@ class Hdf5Output {
   void flush();
   [[nodiscard]] const std::string& path() const { return path_; }
 
+  // The extendable series under `group` (e.g. "/observers") with their rows, sorted by path.
+  [[nodiscard]] std::vector<SeriesExtent> series_extents(const std::string& group) const;
+  // Cuts every extendable series under `group` back to the rows `extents` gives it, and
+  // removes the ones `extents` does not list (made after it was taken). Call before the first
+  // write under `group`. Throws if a listed series is missing or shorter than listed.
+  void restore_series_extents(const std::string& group, const std::vector<SeriesExtent>& extents);
+  // Mode staged: closes the file and gives it its name (replacing the previous file of that
+  // name). A staged file destroyed without commit() is removed.
+  void commit();
+
  private:
   struct File;
   std::string path_;
+  std::string staged_path_;  // where a staged file is written until commit()
   std::unique_ptr<File> file_;
 };
 
@@ -58,6 +81,9 @@ class Hdf5Input {
   [[nodiscard]] std::string read_text(const std::string& dataset) const;
   [[nodiscard]] std::string attribute_text(const std::string& object_path, const std::string& name) const;
   [[nodiscard]] double attribute_real(const std::string& object_path, const std::string& name) const;
+  // The names of the groups directly under `group_path`, sorted.
+  [[nodiscard]] std::vector<std::string> child_groups(const std::string& group_path) const;
+  [[nodiscard]] const std::string& path() const { return path_; }
 
  private:
   struct File;

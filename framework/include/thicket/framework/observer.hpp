@@ -5,6 +5,7 @@
 #include "thicket/framework/needs.hpp"
 #include "thicket/framework/settings.hpp"
 #include "thicket/framework/snapshot.hpp"
+#include "thicket/framework/state_reader.hpp"
 #include "thicket/framework/sink.hpp"
 #include "thicket/framework/summary.hpp"
 
@@ -36,6 +37,15 @@ class Observer {
   virtual void end_run(Sink& sink, Summary& summary, const std::string& summary_prefix) {
     (void)sink; (void)summary; (void)summary_prefix;
   }
+
+  // Checkpoints (docs/output-format.md, "Checkpoints"): everything the observer carries from one
+  // observation to the next and into end_run (its accumulators), written into `state` and read
+  // back by a resumed run after begin_run, so that the resumed run's series and summary are
+  // bitwise the uninterrupted run's. An observer that implements them says so with
+  // resumable(); a run with one that does not writes no checkpoint (its facts say why).
+  [[nodiscard]] virtual bool resumable() const { return false; }
+  virtual void write_checkpoint(Sink& state) const { (void)state; }
+  virtual void read_checkpoint(const StateReader& state) { (void)state; }
 };
 
 }  // namespace thicket

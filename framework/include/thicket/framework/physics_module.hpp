@@ -8,6 +8,7 @@
 #include "thicket/framework/needs.hpp"
 #include "thicket/framework/sink.hpp"
 #include "thicket/framework/snapshot.hpp"
+#include "thicket/framework/state_reader.hpp"
 
 namespace thicket {
 
@@ -40,6 +41,14 @@ class PhysicsModule {
   // Numbers the run chose or reached, for the summary (`physics.<key>`), e.g. the contact
   // stiffness a rule settled on; as of the call.
   [[nodiscard]] virtual std::vector<std::pair<std::string, double>> figures() const { return {}; }
+
+  // Checkpoints (docs/output-format.md, "Checkpoints"): the whole state the next step depends
+  // on, such that read_checkpoint on a module built from the same scene continues bitwise as
+  // the module that wrote it would have (at the same thread count). A module that cannot says
+  // why in not_resumable_because() (empty when it can).
+  [[nodiscard]] virtual std::string not_resumable_because() const { return "this physics module keeps no checkpoints"; }
+  virtual void write_checkpoint(Sink& state) const { (void)state; }
+  virtual void read_checkpoint(const StateReader& state) { (void)state; }
 };
 
 }  // namespace thicket

@@ -9,6 +9,8 @@
 #include "thicket/framework/physics_module.hpp"
 #include "thicket/framework/progress.hpp"
 #include "thicket/framework/sink.hpp"
+#include "thicket/framework/state_reader.hpp"
+#include "thicket/framework/stop_request.hpp"
 #include "thicket/framework/summary.hpp"
 #include "thicket/framework/trigger.hpp"
 
@@ -35,7 +37,16 @@ struct RunOutcome {
   std::int64_t events = 0;
   double wall_seconds = 0.0;
   bool completed = false;
-  std::string failure;  // the SimulationError message when not completed
+  std::string failure;     // why it stopped early: the SimulationError's or the write error's message
+  bool write_failed = false;  // the output could not be written (a full disk, an I/O error)
+  int stop_signal = 0;     // the signal that stopped it (SIGINT, SIGTERM, SIGHUP); 0: none
+};
+
+// What the scheduler consults between chunks, besides the observers' triggers.
+struct RunControl {
+  const StopRequest* stop = nullptr;  // a stop asked for (by a signal): the run ends after the chunk
+  // Called after every chunk, once its events are written and flushed (the run's checkpoints).
+  std::function<void(const Clock&)> after_chunk;
 };
 
 // Steps the physics exactly to the next event, builds one snapshot holding what the due
@@ -44,16 +55,28 @@ class Scheduler {
  public:
   Scheduler(PhysicsModule& physics, std::vector<ScheduledObserver> observers, Sink& observer_root,
             std::function<void()> flush);
-  // Runs to the end or to a SimulationError (which is caught, recorded and returned).
-  RunOutcome run(const RunInfo& info, RunLength length, ProgressReporter* progress);
+  // Calls each observer's begin_run; the run starts at the physics' clock now.
+  void begin(const RunInfo& info);
+  // Runs to the end, to a SimulationError or a write error (caught, recorded and returned), or
+  // to a stop request.
+  RunOutcome run(RunLength length, ProgressReporter* progress, const RunControl& control = {});
   // Calls each observer's end_run (after run(), also after a failure).
   void finish(Summary& summary);
+
+  // The first observer that keeps no checkpoint, as "observer 'name'"; empty when all do.
+  [[nodiscard]] std::string not_resumable_because() const;
+  // The observers' states, the events so far and the clock the run started at (after begin).
+  void write_checkpoint(Sink& state) const;
+  // A resumed run: after begin(), the state a checkpoint recorded.
+  void read_checkpoint(const StateReader& state);
 
  private:
   PhysicsModule& physics_;
   std::vector<ScheduledObserver> observers_;
   Sink& observer_root_;
   std::function<void()> flush_;
+  Clock started_at_;        // where run.steps and the progress count from
+  std::int64_t events_ = 0;  // events of the whole run, a resumed one's included
 };
 
 }  // namespace thicket

@@ -24,6 +24,8 @@ class ContactArchiveWriter {
   // Needs positions and contacts in the snapshot.
   void write(const SnapshotView& snapshot, Sink& group);
   [[nodiscard]] std::int64_t kept() const { return kept_; }
+  // A resumed run continues the numbering where its checkpoint stood.
+  void continue_after(std::int64_t kept) { kept_ = kept; }
 
  private:
   std::int64_t kept_ = 0;

@@ -3,6 +3,9 @@
 #include <span>
 #include <vector>
 
+#include "thicket/framework/sink.hpp"
+#include "thicket/framework/state_reader.hpp"
+
 namespace thicket::observers {
 
 // Bin-by-bin statistics of one histogram density per snapshot: the mean over snapshots and the
@@ -17,6 +20,9 @@ class DensityEnsemble {
   [[nodiscard]] const std::vector<double>& mean() const { return mean_; }
   // NaN in every bin with fewer than 2 snapshots (one snapshot says nothing about the spread).
   [[nodiscard]] std::vector<double> standard_deviation() const;
+  // Checkpoints: the count, the running mean and M2.
+  void write_checkpoint(Sink& state) const;
+  void read_checkpoint(const StateReader& state);
 
  private:
   std::int64_t count_ = 0;

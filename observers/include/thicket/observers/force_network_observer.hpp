@@ -22,6 +22,9 @@ class ForceNetworkObserver final : public Observer {
   [[nodiscard]] Needs needs() const override { return Need::positions | Need::contacts; }
   void observe(const SnapshotView& snapshot, Sink& sink) override;
   void end_run(Sink& sink, Summary& summary, const std::string& prefix) override;
+  [[nodiscard]] bool resumable() const override { return true; }
+  void write_checkpoint(Sink& state) const override;
+  void read_checkpoint(const StateReader& state) override;
 
  private:
   std::vector<std::string> subnetworks_;

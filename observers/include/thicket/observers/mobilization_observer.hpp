@@ -49,6 +49,9 @@ class MobilizationObserver final : public Observer {
   void begin_run(const RunInfo& run, Sink& sink) override;
   void observe(const SnapshotView& snapshot, Sink& sink) override;
   void end_run(Sink& sink, Summary& summary, const std::string& prefix) override;
+  [[nodiscard]] bool resumable() const override { return true; }
+  void write_checkpoint(Sink& state) const override;
+  void read_checkpoint(const StateReader& state) override;
 
  private:
   void write_onset_stress(const SnapshotView& snapshot, Sink& sink) const;

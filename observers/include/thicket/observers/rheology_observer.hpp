@@ -21,6 +21,9 @@ class RheologyObserver final : public Observer {
   void begin_run(const RunInfo& run, Sink& sink) override;
   void observe(const SnapshotView& snapshot, Sink& sink) override;
   void end_run(Sink& sink, Summary& summary, const std::string& prefix) override;
+  [[nodiscard]] bool resumable() const override { return true; }
+  void write_checkpoint(Sink& state) const override;
+  void read_checkpoint(const StateReader& state) override;
 
  private:
   SeriesStatistics statistics_;

@@ -7,6 +7,7 @@
 
 #include "thicket/framework/accumulators.hpp"
 #include "thicket/framework/sink.hpp"
+#include "thicket/framework/state_reader.hpp"
 #include "thicket/framework/summary.hpp"
 
 namespace thicket::observers {
@@ -27,6 +28,9 @@ class SeriesStatistics {
   void record_row(Sink& sink, const std::string& name, std::span<const double> row,
                   std::span<const std::string_view> column_names = {});
   void write(Sink& sink, Summary& summary, const std::string& prefix) const;
+  // Checkpoints: every value recorded so far (the means and their errors follow from them).
+  void write_checkpoint(Sink& state) const;
+  void read_checkpoint(const StateReader& state);
 
  private:
   struct RowSeries {

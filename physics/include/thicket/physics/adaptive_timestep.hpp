@@ -1,4 +1,6 @@
 #pragma once
+#include "thicket/framework/sink.hpp"
+#include "thicket/framework/state_reader.hpp"
 #include <cstdint>
 #include <span>
 #include <string>
@@ -48,6 +50,10 @@ class AdaptiveTimestep {
   // diameters (relative to the flow): true when the size changes for the next step.
   bool update(double step_fraction, const Clock& clock);
   [[nodiscard]] const std::vector<TimestepChange>& changes() const { return changes_; }
+
+  // Checkpoints: the ceiling, the halvings, the last change and the changes so far.
+  void write_checkpoint(Sink& state) const;
+  void read_checkpoint(const StateReader& state);
 
  private:
   AdaptiveTimestepSettings settings_;

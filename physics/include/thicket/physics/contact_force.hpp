@@ -90,6 +90,8 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
   void check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const override;
   void release_pairs(const ForceContext& context, const ParticleSystem& particles) override;
   [[nodiscard]] std::vector<TangentialSpring> tangential_springs(const ParticleSystem& particles) const override;
+  void write_checkpoint(Sink& state, const ParticleSystem& particles) const override;
+  void read_checkpoint(const StateReader& state) override;
 
   // Continues the springs of an earlier run (read from its /final/contacts); a pair not in
   // contact at the next evaluation drops its spring. Ignored when frictionless.

@@ -69,6 +69,13 @@ class DemModule final : public PhysicsModule {
   void write_state(Sink& group) const override;
   [[nodiscard]] std::vector<std::pair<std::string, std::string>> facts() const override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> figures() const override;
+  [[nodiscard]] std::string not_resumable_because() const override { return {}; }
+  // Every particle array in its order (positions unwrapped, velocities after the last full
+  // step, the forces of the last evaluation: those of the half-step velocities), the box, the
+  // neighbour list, each term's memory, the step and its adaptive and stiffness state.
+  void write_checkpoint(Sink& state) const override;
+  // On a module built from the same scene; replaces its state by the checkpoint's.
+  void read_checkpoint(const StateReader& state) override;
 
   // The integrated state. Its positions move continuously between neighbour-list builds and
   // are wrapped into the box only at a build (NeighbourList, PairFrame), so they may lie

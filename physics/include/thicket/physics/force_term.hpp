@@ -1,4 +1,6 @@
 #pragma once
+#include "thicket/framework/sink.hpp"
+#include "thicket/framework/state_reader.hpp"
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -91,6 +93,14 @@ class ForceTerm {
     (void)particles;
     return {};
   }
+  // Checkpoints: the term's memory from one step to the next (the contact term: its stiffness,
+  // which a rule may have changed, and its springs), so that a resumed run's next add_forces is
+  // the uninterrupted run's. A term without memory writes nothing.
+  virtual void write_checkpoint(Sink& state, const ParticleSystem& particles) const {
+    (void)state;
+    (void)particles;
+  }
+  virtual void read_checkpoint(const StateReader& state) { (void)state; }
   // Throws SimulationError if the last add_forces left something beyond its bound.
   virtual void check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const {
     (void)guard;

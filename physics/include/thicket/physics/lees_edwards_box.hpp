@@ -1,4 +1,6 @@
 #pragma once
+#include "thicket/framework/sink.hpp"
+#include "thicket/framework/state_reader.hpp"
 #include <array>
 #include <cstdint>
 
@@ -56,6 +58,10 @@ class LeesEdwardsBox {
   void wrap(Vec3& position, Vec3& velocity) const;
 
   [[nodiscard]] BoxView view() const { return BoxView{size_, offset_, shear_rate_}; }
+
+  // Checkpoints: the sides, Delta and the travelled shift, bit for bit (the shear rate is the scene's).
+  void write_checkpoint(Sink& state) const;
+  void read_checkpoint(const StateReader& state);
 
  private:
   Vec3 size_;

@@ -1,4 +1,6 @@
 #pragma once
+#include "thicket/framework/sink.hpp"
+#include "thicket/framework/state_reader.hpp"
 #include <array>
 #include <cstdint>
 #include <span>
@@ -88,6 +90,11 @@ class NeighbourList {
   [[nodiscard]] double reach() const { return reach_; }
   [[nodiscard]] double skin() const { return skin_; }
   [[nodiscard]] std::int64_t builds() const { return builds_; }
+
+  // Checkpoints: the listed pairs in their order and the motion since the build, so that a
+  // resumed run rebuilds when and as the uninterrupted one does.
+  void write_checkpoint(Sink& state) const;
+  void read_checkpoint(const StateReader& state);
 
  private:
   double reach_;

@@ -1,4 +1,6 @@
 #pragma once
+#include "thicket/framework/sink.hpp"
+#include "thicket/framework/state_reader.hpp"
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -102,6 +104,10 @@ class StiffnessRule {
   [[nodiscard]] bool jammed() const { return jammed_; }
   // Why k_n is what it is, in one sentence (for the facts and the summary).
   [[nodiscard]] std::string explanation() const;
+
+  // Checkpoints: the window in progress, the loads and changes so far, every flag.
+  void write_checkpoint(Sink& state) const;
+  void read_checkpoint(const StateReader& state);
 
  private:
   StiffnessRuleSettings settings_;

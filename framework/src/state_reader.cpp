@@ -1,0 +1,53 @@
+#include "thicket/framework/state_reader.hpp"
+
+#include <stdexcept>
+
+#include "thicket/framework/hdf5_output.hpp"
+
+namespace thicket {
+
+StateReader::StateReader(const Hdf5Input& input, std::string group) : input_(&input), group_(std::move(group)) {
+  if (!input_->exists(group_)) throw std::runtime_error(input_->path() + ": has no group " + group_);
+}
+
+std::string StateReader::child(const std::string& name) const {
+  return group_ == "/" ? "/" + name : group_ + "/" + name;
+}
+
+bool StateReader::has(const std::string& name) const { return input_->exists(child(name)); }
+
+std::vector<double> StateReader::reals(const std::string& name) const { return input_->read_reals(child(name)); }
+
+std::vector<std::int64_t> StateReader::integers(const std::string& name) const {
+  return input_->read_integers(child(name));
+}
+
+std::vector<Vec3> StateReader::vectors(const std::string& name) const { return input_->read_vectors(child(name)); }
+
+double StateReader::real(const std::string& name) const {
+  const std::vector<double> values = reals(name);
+  if (values.size() != 1) throw std::runtime_error(input_->path() + ": " + child(name) + " does not hold one value");
+  return values.front();
+}
+
+std::int64_t StateReader::integer(const std::string& name) const {
+  const std::vector<std::int64_t> values = integers(name);
+  if (values.size() != 1) throw std::runtime_error(input_->path() + ": " + child(name) + " does not hold one value");
+  return values.front();
+}
+
+std::string StateReader::text(const std::string& name) const { return input_->read_text(child(name)); }
+
+StateReader StateReader::group(const std::string& name) const { return StateReader(*input_, child(name)); }
+
+std::vector<std::string> StateReader::groups() const { return input_->child_groups(group_); }
+
+void write_value(Sink& sink, std::string_view name, double value) {
+  sink.write(name, std::span<const double>(&value, 1), {1});
+}
+
+void write_value(Sink& sink, std::string_view name, std::int64_t value) {
+  sink.write(name, std::span<const std::int64_t>(&value, 1), {1});
+}
+
+}  // namespace thicket
