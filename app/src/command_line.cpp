@@ -212,7 +212,9 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
   }
   if (!report.outcome.completed) {
     err << "thicket: the run stopped: " << report.outcome.failure << "\n";
-    if (report.outcome.write_failed) {
+    if (report.outcome.write_failed && !std::filesystem::exists(run_options.output_path)) {
+      // Removed by the run: it held nothing yet (the failure says so).
+    } else if (report.outcome.write_failed) {
       err << "thicket: " << run_options.output_path
           << " keeps what its last successful flush wrote (its status says why, where it could still be written)\n";
     } else {

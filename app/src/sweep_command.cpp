@@ -6,7 +6,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdlib>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -19,7 +22,9 @@
 #include "thicket/app/command_line.hpp"
 #include "thicket/app/option_parsing.hpp"
 #include "thicket/app/scene_setup.hpp"
+#include "thicket/app/stop_signals.hpp"
 #include "thicket/framework/hdf5_output.hpp"
+#include "thicket/framework/simulation_run.hpp"
 #include "thicket/framework/sweep_plan.hpp"
 
 extern char** environ;
@@ -149,11 +154,41 @@ std::vector<std::string> resolved_scenes(const SweepPlan& plan) {
   return scenes;
 }
 
-// `thicket run` of one point in a child process, its output going to the point's log.
-pid_t start_point(const SweepPlan& plan, const SweepPoint& point, const std::string& self) {
+// The lock that makes one process at a time run a point: `<point>.lock` in the output folder,
+// taken by the sweep and handed to the point's `thicket run`, which holds it as long as it lives
+// (also after the sweep that started it was killed). -1 when another process holds it.
+int lock_point(const SweepPlan& plan, const SweepPoint& point) {
+  const std::string path = (fs::path(plan.output_dir) / (point.name + ".lock")).string();
+  const int lock = ::open(path.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0644);
+  if (lock < 0) throw std::runtime_error("cannot open " + path);
+  if (::flock(lock, LOCK_EX | LOCK_NB) != 0) {
+    ::close(lock);
+    return -1;
+  }
+  return lock;
+}
+
+// A point left half-done with a checkpoint of this very scene continues from it; anything else
+// starts again.
+bool resumable_point(const PointFiles& files, const std::string& scene) {
+  const std::string checkpoint = checkpoint_path_of(files.output);
+  if (!fs::exists(checkpoint) || !fs::exists(files.output)) return false;
+  try {
+    return Hdf5Input(checkpoint).read_text("scene") == scene;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+// `thicket run` of one point in a child process, its output going to the point's log. The child
+// holds the point's lock (as its file descriptor 3) and stops, keeping a checkpoint, when the
+// sweep dies (THICKET_STOP_WITH_PARENT).
+pid_t start_point(const SweepPlan& plan, const SweepPoint& point, const std::string& scene, const std::string& self,
+                  int lock) {
   const PointFiles files = files_of(plan, point);
-  std::vector<std::string> arguments{"thicket", "run", plan.base_scene, "-o", files.output, "--overwrite",
-                                     "--quiet", "--summary", files.summary};
+  const bool resume = resumable_point(files, scene);
+  std::vector<std::string> arguments{"thicket", "run", plan.base_scene, "-o", files.output,
+                                     resume ? "--resume" : "--overwrite", "--quiet", "--summary", files.summary};
   for (const SceneOverride& override_ : point.overrides) {
     arguments.push_back("--set");
     arguments.push_back(override_.key_path + "=" + override_.value);
@@ -161,12 +196,30 @@ pid_t start_point(const SweepPlan& plan, const SweepPoint& point, const std::str
   std::vector<char*> argv;
   for (std::string& argument : arguments) argv.push_back(argument.data());
   argv.push_back(nullptr);
+  std::vector<std::string> environment{std::string(stop_with_parent_variable) + "=" + std::to_string(::getpid())};
+  for (char** entry = environ; *entry != nullptr; ++entry) {
+    if (std::string_view(*entry).rfind(stop_with_parent_variable, 0) != 0) environment.emplace_back(*entry);
+  }
+  std::vector<char*> envp;
+  for (std::string& entry : environment) envp.push_back(entry.data());
+  envp.push_back(nullptr);
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, files.log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  // A resumed point's log continues the first part's.
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, files.log.c_str(),
+                                   O_WRONLY | O_CREAT | (resume ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  // dup2 clears close-on-exec on the copy: the child, and only it, inherits the lock.
+  posix_spawn_file_actions_adddup2(&actions, lock, 3);
+  // Its own process group: a Ctrl-C at the terminal reaches the sweep alone, which stops each
+  // point once (a second signal would kill a point before its checkpoint is written).
+  posix_spawnattr_t attributes;
+  posix_spawnattr_init(&attributes);
+  posix_spawnattr_setflags(&attributes, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attributes, 0);
   pid_t child = 0;
-  const int failed = posix_spawn(&child, self.c_str(), &actions, nullptr, argv.data(), environ);
+  const int failed = posix_spawn(&child, self.c_str(), &actions, &attributes, argv.data(), envp.data());
+  posix_spawnattr_destroy(&attributes);
   posix_spawn_file_actions_destroy(&actions);
   if (failed != 0) throw std::runtime_error("cannot start " + self + " for " + point.name);
   return child;
@@ -223,16 +276,54 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
   out << ": " << already << " already complete, " << to_run.size() << " to run, " << jobs << " at a time\n";
   out.flush();
 
+  // A stopped sweep stops its points (each keeps a checkpoint), waits for them and exits 128 + signal.
+  StopRequest stop;
+  const StopOnSignals stop_on_signals(stop);
   std::map<pid_t, std::size_t> running;
-  std::size_t next = 0, failures = 0;
-  while (next < to_run.size() || !running.empty()) {
-    while (next < to_run.size() && running.size() < static_cast<std::size_t>(jobs)) {
-      const std::size_t k = to_run[next++];
-      running.emplace(start_point(plan, plan.points[k], self), k);
+  std::deque<std::size_t> queue(to_run.begin(), to_run.end());
+  std::size_t failures = 0;
+  bool stopping = false;
+  while (!running.empty() || (!queue.empty() && !stopping)) {
+    if (stop.requested() && !stopping) {
+      stopping = true;
+      out << "thicket sweep: stopping (signal " << stop.signal_number() << "): the " << running.size()
+          << " running points keep a checkpoint and continue at the next sweep\n";
+      out.flush();
+      for (const auto& [child, k] : running) ::kill(child, SIGTERM);
+    }
+    // Start what the jobs allow; a point another process holds waits at the back of the queue.
+    std::size_t busy_in_a_row = 0;
+    while (!stopping && !queue.empty() && running.size() < static_cast<std::size_t>(jobs) &&
+           busy_in_a_row < queue.size()) {
+      const std::size_t k = queue.front();
+      queue.pop_front();
+      const int lock = lock_point(plan, plan.points[k]);
+      if (lock < 0) {
+        queue.push_back(k);
+        ++busy_in_a_row;
+        continue;
+      }
+      busy_in_a_row = 0;
+      // Another process may have finished it while it waited.
+      if (point_status(files_of(plan, plan.points[k]), scenes[k]) == "complete") {
+        ::close(lock);
+        continue;
+      }
+      running.emplace(start_point(plan, plan.points[k], scenes[k], self, lock), k);
+      ::close(lock);  // the child's copy holds it now
+    }
+    if (running.empty()) {
+      if (queue.empty() || stopping) break;
+      // Every point left is run by another process (a second sweep on this folder): look again.
+      ::sleep(1);
+      continue;
     }
     int status = 0;
     const pid_t done = ::waitpid(-1, &status, 0);
-    if (done < 0) break;
+    if (done < 0) {
+      if (errno == EINTR) continue;  // a signal: the loop's top handles a stop
+      break;
+    }
     const auto found = running.find(done);
     if (found == running.end()) continue;
     const std::size_t k = found->second;
@@ -245,6 +336,11 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
     write_index(plan, scenes);
   }
   write_index(plan, scenes);
+  if (stopping) {
+    out << "thicket sweep: stopped; run the same command again to continue (index: "
+        << (fs::path(plan.output_dir) / "index.yaml").string() << ")\n";
+    return exit_interrupted_base + stop.signal_number();
+  }
   out << "thicket sweep: done here; " << failures << " of " << to_run.size() << " run by this process did not complete"
       << " (index: " << (fs::path(plan.output_dir) / "index.yaml").string() << ")\n";
   return failures == 0 ? exit_ok : exit_run_failed;

@@ -82,7 +82,21 @@ inline std::string last_error_message() {
     return 0;
   };
   (void)H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, take_innermost, &message);
-  return message.empty() ? std::string("unknown HDF5 error") : message;
+  if (message.empty()) return "unknown HDF5 error";
+  // A failed system call comes as "file write failed: time = ..., filename = ..., errno = 28,
+  // error message = 'No space left on device', buf = ...": the system's message is what says why.
+  const std::string_view marker = "error message = '";
+  const std::size_t at = message.find(marker);
+  if (at != std::string::npos) {
+    const std::size_t start = at + marker.size();
+    const std::size_t end = message.find('\'', start);
+    const std::size_t head = message.find(':');
+    if (end != std::string::npos) {
+      return (head != std::string::npos && head < at ? message.substr(0, head) + ": " : std::string()) +
+             message.substr(start, end - start);
+    }
+  }
+  return message;
 }
 
 // Where a failure happened, for messages of the form "FILE: /OBJECT: cannot ...: why".

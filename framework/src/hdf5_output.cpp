@@ -418,6 +418,8 @@ void disable_metadata_evictions(hid_t file_access) {
 
 }  // namespace
 
+void skip_hdf5_cleanup_at_exit() { (void)H5dont_atexit(); }
+
 std::string staging_path(const std::string& path) {
   const std::filesystem::path target(path);
   std::string name(".");
@@ -490,6 +492,16 @@ Hdf5Output::~Hdf5Output() {
     std::error_code ignored;
     std::filesystem::remove(staged_path_, ignored);
   }
+}
+
+void Hdf5Output::discard() {
+  {
+    hdf5::QuietErrors quiet;
+    file_.reset();
+  }
+  std::error_code ignored;
+  std::filesystem::remove(staged_path_.empty() ? path_ : staged_path_, ignored);
+  staged_path_.clear();
 }
 
 void Hdf5Output::commit() {
@@ -580,8 +592,11 @@ void Hdf5Output::restore_series_extents(const std::string& group, const std::vec
   }
 }
 
-Sink& Hdf5Output::root() { return *file_->root; }
+Sink& Hdf5Output::root() {
+  if (!file_) throw std::logic_error("Hdf5Output: " + path_ + " was discarded or committed");
+  return *file_->root;
+}
 
-void Hdf5Output::flush() { file_->root->flush(); }
+void Hdf5Output::flush() { root().flush(); }
 
 }  // namespace thicket

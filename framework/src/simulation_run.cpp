@@ -281,7 +281,14 @@ RunReport SimulationRun::execute(ProgressReporter* progress) {
   Hdf5Output output(options_.output_path, options_.resume      ? Hdf5Output::Mode::resume
                                           : options_.overwrite ? Hdf5Output::Mode::overwrite
                                                                : Hdf5Output::Mode::create_new);
-  if (options_.resume) output.restore_series_extents("/observers", recorded_series(*checkpoint_));
+  if (options_.resume) {
+    output.restore_series_extents("/observers", recorded_series(*checkpoint_));
+  } else {
+    // A checkpoint beside a file this run has just replaced belongs to the old run: it must not
+    // continue the new one.
+    std::error_code ignored;
+    std::filesystem::remove(checkpoint_path_of(options_.output_path), ignored);
+  }
   Sink& root = output.root();
   RunReport report;
   RunOutcome& outcome = report.outcome;
@@ -314,6 +321,12 @@ RunReport SimulationRun::execute(ProgressReporter* progress) {
     outcome.failure = std::string("writing the output failed: ") + error.what();
     outcome.write_failed = true;
   }
+  const bool header_written = !outcome.write_failed;
+  if (!header_written && !options_.resume) {
+    // A file holding part of a header only would make the next run ask for --overwrite.
+    output.discard();
+    outcome.failure += " (" + options_.output_path + " was removed: it held nothing yet)";
+  }
 
   const bool resumable = checkpoints.blocker(scheduler).empty();
   if (!outcome.write_failed) {
@@ -340,7 +353,7 @@ RunReport SimulationRun::execute(ProgressReporter* progress) {
   outcome.wall_seconds = checkpoints.wall_seconds();
 
   std::string status;
-  try {
+  if (header_written) try {
     if (!outcome.write_failed) scheduler.finish(report.summary);
     if (outcome.write_failed) {
       status = "failed: " + outcome.failure;
@@ -373,6 +386,13 @@ RunReport SimulationRun::execute(ProgressReporter* progress) {
       outcome.completed = false;
     }
     // Where the file still takes a write, it says why it ends here.
+    try {
+      root.set_attribute("status", std::string_view("failed: " + outcome.failure));
+      output.flush();
+    } catch (const std::exception&) {
+    }
+  }
+  else if (options_.resume) {
     try {
       root.set_attribute("status", std::string_view("failed: " + outcome.failure));
       output.flush();

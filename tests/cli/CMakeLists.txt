@@ -29,6 +29,17 @@ foreach(case IN LISTS cli_cases)
   set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 300)
 endforeach()
 
+# Stopping, checkpoints, --resume and write failures (tests/cli/continuation_tests.py).
+foreach(case IN ITEMS a_resumed_run_is_bitwise_the_uninterrupted_one a_resumed_run_with_the_stiffness_rule_is_bitwise
+                      each_stop_signal_ends_the_run_as_interrupted resume_refuses_what_it_cannot_continue
+                      a_full_disk_fails_the_run_and_never_crashes)
+  add_test(NAME cli.${case}
+           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/continuation_tests.py ${case}
+                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
+                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/${case})
+  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 300)
+endforeach()
+
 # The out-of-tree plugin workflow: install, build observers/examples against the install,
 # run a scene that loads it (tests/cli/plugin_out_of_tree.sh). It installs the current build,
 # so it needs `cmake --build` to have finished (ctest runs after the build).
@@ -52,6 +63,7 @@ endforeach()
 # `thicket sweep` (tests/cli/sweep_tests.py): grid, resume, a killed point redone, a bad point
 # refused before any work, and the points split over `mpirun -np 2` (openmpi-bin from Debian).
 foreach(case IN ITEMS sweep_runs_resumes_and_redoes_half_written sweep_killed_mid_point_is_resumed
+                      a_stopped_sweep_stops_its_points_and_continues_them two_sweeps_on_one_folder_never_run_a_point_twice
                       sweep_with_a_bad_point_runs_nothing sweep_under_mpirun_splits_the_points
                       sweep_check_validates_without_running)
   add_test(NAME cli.${case}

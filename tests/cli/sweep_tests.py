@@ -130,39 +130,121 @@ def sweep_runs_resumes_and_redoes_half_written(ctx):
     check("4 points" in listing.stdout, listing.stdout)
 
 
+def point_lock_is_free(ctx, name):
+    """True once no process holds the point's lock (its `thicket run` has exited)."""
+    import fcntl
+    with open(ctx.path("points", name + ".lock"), "a") as lock:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            return False
+        fcntl.flock(lock, fcntl.LOCK_UN)
+        return True
+
+
+def wait_until(condition, seconds, what):
+    deadline = time.time() + seconds
+    while not condition():
+        check(time.time() < deadline, f"{what} after {seconds} s")
+        time.sleep(0.05)
+
+
 def sweep_killed_mid_point_is_resumed(ctx):
-    """SIGKILL of the sweep and its running point: the next call redoes that point, never trusts it.
-    The first call's points are far too long to finish (strain 1e4), so the kill always lands
-    mid-point; the second call, with the strain cut to 0.1, must run both points."""
+    """SIGKILL of the sweep alone: its running point stops by itself (parent-death signal), keeps
+    a checkpoint and says interrupted; the next call continues it from the checkpoint, and the
+    point's file is then bitwise that of `thicket run` of the point. The whole process group
+    killed (no time for a checkpoint): the next call redoes the point, never trusts it."""
     ctx.write("base.yaml", BASE)
     long_sweep = SWEEP.replace("volume_fraction: [0.2, 0.3]", "volume_fraction: [0.3]")
-    sweep = ctx.write("sweep.yaml", long_sweep.replace("set: {run.strain: 0.1}", "set: {run.strain: 10000}"))
+    sweep = ctx.write("sweep.yaml", long_sweep.replace("set: {run.strain: 0.1}", "set: {run.strain: 20}"))
     process = subprocess.Popen([ctx.thicket, "sweep", sweep], cwd=ctx.workdir, stdout=subprocess.PIPE,
                                stderr=subprocess.PIPE, start_new_session=True)
     first = ctx.path("points", "point-0000.h5")
-    deadline = time.time() + 60
-    while not os.path.exists(first) and time.time() < deadline:
-        time.sleep(0.05)
-    time.sleep(1.0)  # well into the run: the file holds its header and status
-    os.killpg(process.pid, signal.SIGKILL)
+    wait_until(lambda: os.path.exists(first), 60, "the first point never started")
+    time.sleep(1.0)  # well into the run
+    process.kill()
     process.wait()
-    check(os.path.exists(first), "the first point never started")
-    # The killed child lets go of its HDF5 file lock only once the kernel has reaped it.
-    for _ in range(200):
-        try:
-            with h5py.File(first, "r") as f:
-                status = f.attrs["status"]
-            break
-        except (BlockingIOError, OSError):
-            time.sleep(0.05)
-    else:
-        raise AssertionError(f"{first} stayed locked 10 s after the kill")
-    check(status == "running", f"the killed point says {status!r}")
+    wait_until(lambda: point_lock_is_free(ctx, "point-0000"), 20, "the point's run outlived its sweep")
+    with h5py.File(first, "r") as f:
+        status = f.attrs["status"]
+    check(status.startswith("interrupted: SIGTERM"), f"the orphaned point says {status!r}")
+    check(os.path.exists(ctx.path("points", "point-0000.checkpoint.h5")), "the orphaned point kept no checkpoint")
     check(not os.path.exists(ctx.path("points", "point-0001.h5")), "the second point started with --jobs 1")
+    result = ctx.run("sweep", sweep)
+    check("0 already complete, 2 to run" in result.stdout, result.stdout)
+    check(all(s == "complete" for s in statuses(ctx).values()), statuses(ctx))
+    with open(ctx.path("points", "point-0000.log")) as f:
+        log = f.read()
+    check("--resume" in log, "the point's log does not show the stop and the continuation:\n" + log)
+    ctx.run("run", "base.yaml", "-o", "direct.h5", "--quiet", "--set", "forces.contact.friction=0.0",
+            "--set", "volume_fraction=0.3", "--set", "run.strain=20")
+    with h5py.File(ctx.path("direct.h5"), "r") as a, h5py.File(first, "r") as b:
+        for name in ("final/position", "final/velocity", "observers/rheology/eta_s", "observers/rheology/strain"):
+            check(np.array_equal(a[name][()], b[name][()]), f"the continued point differs from thicket run in {name}")
+
+    # Everything killed at once: no checkpoint of this run, so the point starts again.
+    sweep = ctx.write("sweep.yaml", long_sweep.replace("set: {run.strain: 0.1}", "set: {run.strain: 10000}"))
+    process = subprocess.Popen([ctx.thicket, "sweep", sweep], cwd=ctx.workdir, stdout=subprocess.PIPE,
+                               stderr=subprocess.PIPE, start_new_session=True)
+    wait_until(lambda: not point_lock_is_free(ctx, "point-0000"), 60, "the point never restarted")
+    time.sleep(1.0)
+    for pid in [process.pid] + [int(p) for p in os.listdir("/proc") if p.isdigit() and _child_of(int(p), process.pid)]:
+        try:
+            os.kill(pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+    process.wait()
+    wait_until(lambda: point_lock_is_free(ctx, "point-0000"), 20, "the killed point's lock stayed held")
     ctx.write("sweep.yaml", long_sweep)
     result = ctx.run("sweep", sweep)
     check("0 already complete, 2 to run" in result.stdout, result.stdout)
     check(all(s == "complete" for s in statuses(ctx).values()), statuses(ctx))
+
+
+def _child_of(pid, parent):
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return int(f.read().rsplit(")", 1)[1].split()[1]) == parent
+    except (OSError, ValueError, IndexError):
+        return False
+
+
+def a_stopped_sweep_stops_its_points_and_continues_them(ctx):
+    """SIGTERM to a sweep running two points at once: it stops them (each keeps a checkpoint),
+    writes the index and exits 143, leaving no run behind; the next call continues them."""
+    ctx.write("base.yaml", BASE)
+    sweep = ctx.write("sweep.yaml", SWEEP.replace("set: {run.strain: 0.1}", "set: {run.strain: 20}"))
+    process = subprocess.Popen([ctx.thicket, "sweep", sweep, "--jobs", "2"], cwd=ctx.workdir,
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    wait_until(lambda: os.path.exists(ctx.path("points", "point-0001.h5")), 60, "the second point never started")
+    time.sleep(1.0)
+    process.send_signal(signal.SIGTERM)
+    stdout, stderr = process.communicate(timeout=60)
+    check(process.returncode == 128 + signal.SIGTERM, f"the sweep exited {process.returncode}\n{stdout}\n{stderr}")
+    for name in ("point-0000", "point-0001"):
+        check(point_lock_is_free(ctx, name), f"{name} is still running after its sweep ended")
+        check(statuses(ctx)[name].startswith("incomplete (interrupted"), statuses(ctx))
+    result = ctx.run("sweep", sweep, "--jobs", "2")
+    check(all(s == "complete" for s in statuses(ctx).values()), statuses(ctx))
+
+
+def two_sweeps_on_one_folder_never_run_a_point_twice(ctx):
+    """Two `thicket sweep` at once on one folder share the points (each point's lock is held by
+    the run of it): every point is run once, and every file is whole and complete."""
+    ctx.write("base.yaml", BASE)
+    sweep = ctx.write("sweep.yaml", SWEEP.replace("set: {run.strain: 0.1}", "set: {run.strain: 5}"))
+    one = subprocess.Popen([ctx.thicket, "sweep", sweep], cwd=ctx.workdir, stdout=subprocess.PIPE, text=True)
+    two = subprocess.Popen([ctx.thicket, "sweep", sweep], cwd=ctx.workdir, stdout=subprocess.PIPE, text=True)
+    out_one, _ = one.communicate(timeout=280)
+    out_two, _ = two.communicate(timeout=280)
+    check(one.returncode == 0 and two.returncode == 0, out_one + out_two)
+    check(all(s == "complete" for s in statuses(ctx).values()), statuses(ctx))
+    ran = [line.split(":")[1].strip() for line in (out_one + out_two).splitlines()
+           if line.startswith("thicket sweep: point-") and line.endswith(": complete")]
+    check(sorted(ran) == sorted(set(ran)), f"a point was run by both sweeps: {ran}")
+    for point in ctx.index()["points"]:
+        with h5py.File(ctx.path("points", point["output"]), "r") as f:
+            check(f.attrs["status"] == "complete" and len(f["observers/rheology/eta_s"]) > 0, point["name"])
 
 
 def sweep_with_a_bad_point_runs_nothing(ctx):

@@ -14,6 +14,12 @@ namespace thicket {
 // writers here give it the name `path` only once it exists (Hdf5Output) or is complete.
 [[nodiscard]] std::string staging_path(const std::string& path);
 
+// Keeps the HDF5 library from closing, at process exit, files its callers could not close: a file
+// whose close failed (a full disk) stays in HDF5's table, and closing it again from exit() crashes
+// inside the library (H5F__close_cb, HDF5 1.10). Every file here is flushed at each event and
+// closed by its owner, so nothing is lost. Call first in main(), before any other HDF5 use.
+void skip_hdf5_cleanup_at_exit();
+
 // The run's output file. Layout (docs/output-format.md):
 //   /            attributes: format, thicket_version, git_commit, seed, status
 //   /scene       the resolved scene as YAML text
@@ -52,6 +58,9 @@ class Hdf5Output {
   // removes the ones `extents` does not list (made after it was taken). Call before the first
   // write under `group`. Throws if a listed series is missing or shorter than listed.
   void restore_series_extents(const std::string& group, const std::vector<SeriesExtent>& extents);
+  // Closes and removes a file this object created (create_new, overwrite) that holds nothing
+  // worth keeping: its header could not be written (a full disk).
+  void discard();
   // Mode staged: closes the file and gives it its name (replacing the previous file of that
   // name). A staged file destroyed without commit() is removed.
   void commit();
