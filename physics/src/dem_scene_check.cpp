@@ -1,5 +1,6 @@
 // Checks across the DEM's scene keys (each key alone is validated by its schema).
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -8,6 +9,7 @@
 
 #include "thicket/physics/dem_scene.hpp"
 #include "thicket/physics/compression_packer.hpp"
+#include "thicket/physics/species_mix.hpp"
 
 namespace thicket::physics {
 namespace {
@@ -16,6 +18,53 @@ std::string vector_text(const Vec3& v) {
   std::ostringstream out;
   out << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
   return out.str();
+}
+
+std::string list_text(const std::vector<double>& values) {
+  std::string text = "[";
+  for (std::size_t k = 0; k < values.size(); ++k) text += (k ? ", " : "") + number_text(values[k]);
+  return text + "]";
+}
+
+// A mix the packing can make: every sphere's volume a normal double, at least one sphere of
+// every species after rounding (a bidisperse scene with no large spheres is another scene than
+// the one written), and a cube of finite size.
+void check_species_mix(const Settings& scene, const Settings& particles) {
+  const std::vector<double> diameters = particles.reals("diameters");
+  for (const double d : diameters) {
+    const double volume = d * d * d;
+    if (!std::isnormal(volume) || !std::isfinite(volume)) {
+      particles.fail("diameters",
+                     "diameters whose cube d^3 is a finite, nonzero number (" +
+                         number_text(std::cbrt(std::numeric_limits<double>::min())) + " <= d <= " +
+                         number_text(std::cbrt(std::numeric_limits<double>::max())) + ")",
+                     number_text(d) + " in " + list_text(diameters));
+    }
+  }
+  const bool ratio_given = particles.has("volume_ratio");
+  const std::vector<double> ratios = ratio_given ? particles.reals("volume_ratio") : std::vector<double>{};
+  const auto total = static_cast<std::size_t>(particles.integer("count"));
+  const std::vector<double> fractions = species_number_fractions(diameters, ratios);
+  const std::vector<std::size_t> counts = species_counts(total, diameters, ratios);
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    if (counts[k] > 0) continue;
+    const std::string mix = ratio_given ? "volume_ratio " + list_text(ratios) : "equal volumes (no volume_ratio)";
+    const double enough = std::ceil(1.0 / fractions[k]);  // a count at which it gets a whole sphere
+    const std::string count_remedy =
+        enough <= max_particle_count ? "raise count to at least " + number_text(enough) + ", " : "";
+    const std::string expected =
+        "at least one sphere of each diameter: with count " + std::to_string(total) + " and " + mix + " d = " +
+        number_text(diameters[k]) + " gets " + number_text(static_cast<double>(total) * fractions[k]) + " spheres; " +
+        count_remedy + "give d = " + number_text(diameters[k]) + " a larger share of volume_ratio, or drop it from diameters";
+    const std::string got = " (0 spheres of d = " + number_text(diameters[k]) + ")";
+    if (ratio_given) particles.fail("volume_ratio", expected, list_text(ratios) + got);
+    particles.fail("count", expected, std::to_string(total) + got);
+  }
+  const double side = cubic_box_side(counts, diameters, scene.real("volume_fraction"));
+  if (!std::isfinite(side) || !(side > 0.0)) {
+    particles.fail("count", "spheres whose total volume is a finite number (smaller diameters or fewer spheres)",
+                   std::to_string(total) + " of " + list_text(diameters));
+  }
 }
 
 void check_count(const Settings& scene, const Settings& particles) {
@@ -46,6 +95,7 @@ void check_count(const Settings& scene, const Settings& particles) {
     particles.fail("volume_ratio", "one volume ratio per diameter (" + std::to_string(diameters.size()) + ")",
                    std::to_string(particles.reals("volume_ratio").size()) + " values");
   }
+  check_species_mix(scene, particles);
 }
 
 void check_explicit(const Settings& scene, const Settings& particles) {

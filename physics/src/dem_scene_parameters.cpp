@@ -62,9 +62,10 @@ std::shared_ptr<const ParameterSchema> explicit_particle_schema() {
 std::shared_ptr<const ParameterSchema> particles_schema() {
   auto particles = std::make_shared<ParameterSchema>(
       "particles", "the spheres: a number to pack (count), a list (explicit), or a previous run's final state (from)");
-  particles->add(above(declare("count", ParameterType::integer,
-                               "number of spheres to pack randomly in a cube sized by volume_fraction"),
-                       1.0, inclusive));
+  particles->add(below(above(declare("count", ParameterType::integer,
+                                     "number of spheres to pack randomly in a cube sized by volume_fraction"),
+                             1.0, inclusive),
+                       max_particle_count, inclusive));
   particles->add(at_least(above(declare("diameters", ParameterType::real_list,
                                         "the species' diameters with count (length units: the smallest is d_s)",
                                         "[1, 1.4]"),

@@ -92,6 +92,37 @@ TEST_F(DemScene, CrossKeyMistakesPointAtTheKey) {
   EXPECT_EQ(error_key(run + "particles: {from: missing.h5}\n"), "particles.from");
 }
 
+TEST_F(DemScene, AMixThatRoundsASpeciesToNoSphereOrOverflowsIsRefusedAtItsKey) {
+  // 500 spheres at equal volumes of d = 1 and 10: the large species gets 500 / 1001 of a sphere,
+  // rounded to none; the scene would run monodisperse while saying bidisperse.
+  const std::string phi = "volume_fraction: 0.3\n";
+  EXPECT_EQ(error_key(run + phi + "particles: {count: 500, diameters: [1, 10]}\n"), "particles.count");
+  EXPECT_NE(last_message_.find("at least one sphere of each diameter"), std::string::npos) << last_message_;
+  EXPECT_NE(last_message_.find("d = 10 gets"), std::string::npos) << last_message_;
+  EXPECT_NE(last_message_.find("got 500 (0 spheres of d = 10)"), std::string::npos) << last_message_;
+  // The count it names is enough for the mix (whether that cube can be packed is the packer's
+  // question, asked after the checks).
+  const auto needed = last_message_.substr(last_message_.find("at least ", last_message_.find("raise count")) + 9);
+  EXPECT_NO_THROW((void)scene(run + phi + "particles: {count: " + std::to_string(std::stoll(needed)) +
+                              ", diameters: [1, 10]}\n"))
+      << last_message_;
+  // A volume ratio so large that share / d^3 overflowed: refused at volume_ratio, not split 50:50.
+  for (const char* ratios : {"[1.0e307, 1]", "[1, 1.0e307]", "[1.0e308, 1.0e-308]"}) {
+    EXPECT_EQ(error_key(run + phi + "particles: {count: 200, volume_ratio: " + ratios + "}\n"),
+              "particles.volume_ratio")
+        << ratios;
+    EXPECT_NE(last_message_.find("0 spheres of d = "), std::string::npos) << last_message_;
+  }
+  // A diameter whose volume is not a normal number (it made the counts NaN), and more spheres
+  // than the 32-bit particle indices hold.
+  for (const char* diameters : {"[1.0e-320, 1.4]", "[1.0e-320]", "[1, 1.0e200]"}) {
+    EXPECT_EQ(error_key(run + phi + "particles: {count: 100, diameters: " + diameters + "}\n"), "particles.diameters")
+        << diameters;
+    EXPECT_NE(last_message_.find("finite, nonzero"), std::string::npos) << last_message_;
+  }
+  EXPECT_EQ(error_key(run + phi + "particles: {count: 100000000000}\n"), "particles.count");
+}
+
 TEST_F(DemScene, AutoStiffnessStartsAtItsInitialValueAndChecksItsKeys) {
   const std::string base = run + "particles: {count: 50}\nvolume_fraction: 0.2\n";
   const std::string contact = "forces: {contact: {stiffness: auto, auto_stiffness: {overlap: 1.0e-3, initial: 3.0e4}}}\n";

@@ -33,6 +33,26 @@ TEST(SpeciesMix, CountsFollowTheVolumeRatiosAndSumToN) {
   }
 }
 
+TEST(SpeciesMix, ExtremeRatiosAndDiametersGiveFiniteFractionsAndCountsInAnyOrder) {
+  // share / d^3 overflows here (1e307 / 1e-3), or underflows (1e-300 / 1e30): the fractions stay
+  // finite and sum to 1, and the counts still sum to N with all of them in the heavy species.
+  const std::vector<double> diameters{0.1, 1.0e10};
+  const std::vector<double> ratios{1.0e307, 1.0e-300};
+  const std::vector<double> fractions = species_number_fractions(diameters, ratios);
+  EXPECT_TRUE(std::isfinite(fractions[0]) && std::isfinite(fractions[1]));
+  EXPECT_NEAR(fractions[0] + fractions[1], 1.0, 1e-15);
+  const std::vector<std::size_t> counts = species_counts(200, diameters, ratios);
+  EXPECT_EQ(counts[0], 200u);
+  EXPECT_EQ(counts[1], 0u);
+  // Listing the species the other way round gives the same counts, ties included.
+  for (const std::size_t n : {1u, 3u, 101u}) {
+    const auto forward = species_counts(n, std::vector<double>{1.0, 2.0}, std::vector<double>{1.0, 8.0});
+    const auto backward = species_counts(n, std::vector<double>{2.0, 1.0}, std::vector<double>{8.0, 1.0});
+    EXPECT_EQ(forward[0], backward[1]) << n;
+    EXPECT_EQ(forward[1], backward[0]) << n;
+  }
+}
+
 TEST(SpeciesMix, CubicBoxHoldsTheVolumeFraction) {
   const std::vector<double> diameters{1.0, 1.4};
   const std::vector<std::size_t> counts{1372, 500};

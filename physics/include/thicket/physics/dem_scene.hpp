@@ -1,4 +1,6 @@
 #pragma once
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,6 +27,9 @@ namespace thicket::physics {
 // and stokes_number both given, explicit particles without a box or outside it, ...). Throws
 // ConfigError through Settings::fail, pointing at the key.
 void check_dem_scene(const Settings& scene);
+
+// The most spheres a scene may have: particle indices are 32-bit in the contact and neighbour lists.
+inline constexpr double max_particle_count = static_cast<double>(std::numeric_limits<std::uint32_t>::max());
 
 // The smallest warm-up (`after.strain`, 0 without one) of the scene's observers; nullopt
 // without observers.
