@@ -1,6 +1,7 @@
 #include "thicket/framework/scene.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -36,7 +37,10 @@ std::optional<std::vector<PathStep>> split_key_path(const std::string& key_path)
       const std::size_t digits_start = ++at;
       while (at < key_path.size() && key_path[at] >= '0' && key_path[at] <= '9') ++at;
       if (at == digits_start || at >= key_path.size() || key_path[at] != ']') return std::nullopt;
-      steps.emplace_back(static_cast<std::size_t>(std::stoull(key_path.substr(digits_start, at - digits_start))));
+      std::size_t index = 0;
+      const auto [end, status] = std::from_chars(key_path.data() + digits_start, key_path.data() + at, index);
+      if (status != std::errc() || end != key_path.data() + at) return std::nullopt;  // more digits than an index has
+      steps.emplace_back(index);
       ++at;
     }
     if (at == key_path.size()) return steps;
@@ -75,14 +79,24 @@ YAML::Node read_scene_document(const std::string& file) {
   text << in.rdbuf();
   if (!in) throw ConfigError(whole_file, "", "a readable scene file", "a file that cannot be read");
 
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text.str());
+    documents = YAML::LoadAll(text.str());
   } catch (const YAML::Exception& error) {
     throw ConfigError({file, error.mark.line + 1, error.mark.column + 1},
                       enclosing_top_level_key(text.str(), error.mark.line, error.mark.column), "valid YAML",
                       error.msg);
   }
+  // A scene is one document: keys in a second one (after `---`) would be ignored without a word.
+  // An empty document after it (a trailing `---`) holds nothing to ignore.
+  for (std::size_t k = 1; k < documents.size(); ++k) {
+    if (documents[k].IsNull()) continue;
+    const YAML::Mark start = documents[k].Mark();
+    throw ConfigError({file, start.line + 1, start.column + 1}, "",
+                      "one YAML document (the keys of a second, after '---', would be ignored)",
+                      "document " + std::to_string(k + 1) + " (" + describe_found(documents[k]) + ")");
+  }
+  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root.IsMap()) {
     const bool empty = !root.IsDefined() || root.IsNull();
     const SourceLocation where =
@@ -241,12 +255,26 @@ ParameterSpec plugins_parameter() {
                       "[]");
 }
 
+// A name is the output group /observers/<name>/ and the prefix of the summary's keys
+// (<name>.eta_s): a '/' would make it a path in the HDF5 file and a '.' a key of another
+// observer, so only letters, digits, '_' and '-' are taken.
+bool is_observer_name(const std::string& name) {
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
+
 // Two observers writing to one output group would mix their data.
-void check_observer_names_unique(const Settings& scene) {
+void check_observer_names(const Settings& scene) {
   std::map<std::string, std::size_t> seen;
   const std::vector<Settings>& observers = scene.sections("observers");
   for (std::size_t k = 0; k < observers.size(); ++k) {
     const Settings& entry = observers[k];
+    if (!is_observer_name(entry.text("name"))) {
+      entry.fail("name", "an observer name of letters, digits, '_' and '-' (it names the output group and the "
+                         "summary keys)",
+                 "'" + entry.text("name") + "'");
+    }
     const std::string name = entry.text("name").empty() ? entry.text("type") : entry.text("name");
     const auto [first, inserted] = seen.emplace(name, k);
     if (!inserted) {
@@ -345,7 +373,7 @@ Scene load_scene(const std::string& file, const std::vector<SceneOverride>& over
   }
   const SettingsBuilder builder(file, scene_folder(file), origins);
   Scene scene{file, builder.build(root, schema), ""};
-  check_observer_names_unique(scene.root);
+  check_observer_names(scene.root);
   registry.check_scene(scene.root);
   YAML::Emitter emitter;
   emitter << scene.root.resolved();

@@ -311,6 +311,39 @@ TEST_F(SceneTest, ObserverNamesMustDiffer) {
   EXPECT_EQ(scene.root.sections("observers")[2].text("name"), "stress_fine");
 }
 
+TEST_F(SceneTest, ObserverNamesAreOneWordOfTheOutputGroup) {
+  // '/' would make the name a path in the HDF5 file, '.' a key of another observer in the summary:
+  // refused at validation, at observers[k].name, before any output exists.
+  for (const std::string name : {"a/b", "a.b", "eta s", "/"}) {
+    const ConfigError error =
+        load_error(std::string(base_scene) + "  - type: stress\n    name: \"" + name + "\"\n    every: {steps: 7}\n");
+    expect_in_file(error, 14, 11, "observers[2].name");
+    EXPECT_NE(error.expected().find("letters, digits, '_' and '-'"), std::string::npos) << error.what();
+    EXPECT_EQ(error.got(), "'" + name + "'");
+  }
+  const ConfigError by_override = load_error(base_scene, {"observers[0].name=x.y"});
+  expect_in_override(by_override, 19, "observers[0].name");
+  EXPECT_EQ(load(base_scene, {"observers[0].name=Z_fine-2"}).root.sections("observers")[0].text("name"), "Z_fine-2");
+}
+
+TEST_F(SceneTest, ASecondYamlDocumentIsAnErrorAtItsStart) {
+  // Everything after '---' used to be dropped: here the run length and the observers.
+  const ConfigError error = load_error("run: {steps: 1}\nparticles: {count: 10}\n---\nrun: {steps: 100}\n");
+  expect_in_file(error, 4, 1, "");
+  EXPECT_NE(error.expected().find("one YAML document"), std::string::npos) << error.what();
+  EXPECT_EQ(error.got(), "document 2 (a map)");
+  const ConfigError third = load_error("run: {steps: 1}\nparticles: {count: 10}\n---\n---\n  - x\n");
+  expect_in_file(third, 5, 3, "");
+  // A leading '---' and a trailing one hold nothing that is lost.
+  EXPECT_EQ(load("---\nrun: {steps: 1}\nparticles: {count: 10}\n---\n").root.section("run").integer("steps"), 1);
+}
+
+TEST_F(SceneTest, AnOverrideIndexTooLargeForAnIndexIsAMalformedKeyPath) {
+  const ConfigError error = load_error(base_scene, {"observers[99999999999999999999999].name=x"});
+  expect_in_override(error, 1, "observers[99999999999999999999999].name");
+  EXPECT_EQ(error.expected(), "a key path like forces.contact.stiffness");
+}
+
 TEST_F(SceneTest, RegistrySceneChecksRun) {
   std::string text = base_scene;
   text.replace(text.find("{steps: 5}"), 10, "{strain: 0.1}");
