@@ -54,19 +54,38 @@ struct PointFiles {
   std::string output;
   std::string summary;
   std::string log;
+  std::string refusal;  // why the point's run refused its scene, when it did (no output then)
 };
 
 PointFiles files_of(const SweepPlan& plan, const SweepPoint& point) {
   const fs::path folder(plan.output_dir);
   return {(folder / (point.name + ".h5")).string(), (folder / (point.name + ".summary.yaml")).string(),
-          (folder / (point.name + ".log")).string()};
+          (folder / (point.name + ".log")).string(), (folder / (point.name + ".refused")).string()};
+}
+
+// A run that refuses its scene (what only the physics finds: a packing the generator cannot
+// make) exits before its output exists, so its file cannot say so. Its message (the first line
+// of its log) is kept in the point's .refused file, which every writer of the index reads.
+void record_point_outcome(const PointFiles& files, int wait_status) {
+  std::error_code ignored;
+  if (!WIFEXITED(wait_status) || WEXITSTATUS(wait_status) == 0 || fs::exists(files.output, ignored)) return;
+  std::ifstream log(files.log);
+  std::string message;
+  std::getline(log, message);
+  if (message.empty()) message = "the run exited with code " + std::to_string(WEXITSTATUS(wait_status));
+  std::ofstream(files.refusal) << "failed: " << message << " (before its output existed; log: "
+                               << fs::path(files.log).filename().string() << ")\n";
 }
 
 // How a point stands, from its own files: only a file whose status says complete, with its
 // summary beside it and the point's resolved scene as its /scene, counts as done; anything else
 // (absent, killed mid-run, unreadable, run with another scene) is redone.
 std::string point_status(const PointFiles& files, const std::string& scene) {
-  if (!fs::exists(files.output)) return "pending";
+  if (!fs::exists(files.output)) {
+    std::ifstream refusal(files.refusal);
+    std::string status;
+    return std::getline(refusal, status) && !status.empty() ? status : "pending";
+  }
   try {
     const Hdf5Input input(files.output);
     std::string status = input.attribute_text("/", "status");
@@ -203,7 +222,13 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
         << plan.output_dir << "\n";
     return exit_ok;
   }
-  fs::create_directories(plan.output_dir);
+  std::error_code folder_error;
+  fs::create_directories(plan.output_dir, folder_error);
+  if (folder_error) {
+    err << "thicket sweep: cannot make the output folder " << plan.output_dir << " (output: in " << sweep_file
+        << "): " << folder_error.message() << "\n";
+    return exit_bad_input;
+  }
   const LaunchShare share = launch_share();
   const std::string self = fs::read_symlink("/proc/self/exe").string();
 
@@ -228,6 +253,8 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
   while (next < to_run.size() || !running.empty()) {
     while (next < to_run.size() && running.size() < static_cast<std::size_t>(jobs)) {
       const std::size_t k = to_run[next++];
+      std::error_code ignored;
+      fs::remove(files_of(plan, plan.points[k]).refusal, ignored);  // an earlier refusal is redone too
       running.emplace(start_point(plan, plan.points[k], self), k);
     }
     int status = 0;
@@ -238,6 +265,7 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
     const std::size_t k = found->second;
     const SweepPoint& point = plan.points[k];
     running.erase(found);
+    record_point_outcome(files_of(plan, point), status);
     const std::string outcome = point_status(files_of(plan, point), scenes[k]);
     if (outcome != "complete") ++failures;
     out << "thicket sweep: " << point.name << ": " << outcome << "\n";

@@ -53,7 +53,8 @@ endforeach()
 # refused before any work, and the points split over `mpirun -np 2` (openmpi-bin from Debian).
 foreach(case IN ITEMS sweep_runs_resumes_and_redoes_half_written sweep_killed_mid_point_is_resumed
                       sweep_with_a_bad_point_runs_nothing sweep_under_mpirun_splits_the_points
-                      sweep_check_validates_without_running)
+                      sweep_check_validates_without_running
+                      sweep_point_the_physics_refuses_is_failed_with_its_message)
   add_test(NAME cli.${case}
            COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_tests.py ${case}
                    --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}

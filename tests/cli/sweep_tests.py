@@ -180,6 +180,26 @@ def sweep_with_a_bad_point_runs_nothing(ctx):
     check(not os.path.exists(ctx.path("points")), "points were written before the mistake was reported")
 
 
+def sweep_point_the_physics_refuses_is_failed_with_its_message(ctx):
+    """A point whose scene only the physics refuses (two spheres: a cube smaller than two of them,
+    which the packing cannot fill) exits before its output exists: the index says `failed: ` with
+    the run's message, not `pending`, and the sweep goes on to the next point. Run again, the
+    point is tried again and still says why."""
+    ctx.write("base.yaml", BASE)
+    sweep = ctx.write("sweep.yaml", "base: base.yaml\noutput: points\ngrid: {particles.count: [2, 100]}\n")
+    check("every scene valid" in ctx.run("sweep", sweep, "--check").stdout, "the refused point is not a scene mistake")
+    for attempt in range(2):
+        result = ctx.run("sweep", sweep, expect=2)
+        status = statuses(ctx)
+        refused = status["point-0000"]
+        check(refused.startswith("failed: ") and "volume_fraction" in refused and "packing" in refused,
+              f"attempt {attempt}: {status}\n{result.stdout}")
+        check(status["point-0001"] == "complete", f"attempt {attempt}: the sweep did not go on: {status}")
+        check(f"point-0000: {refused}" in result.stdout, result.stdout)
+        check(not os.path.exists(ctx.path("points", "point-0000.h5")), "the refused point made an output")
+    check("1 already complete, 1 to run" in result.stdout, result.stdout)
+
+
 def sweep_check_validates_without_running(ctx):
     """`--check` loads every point's scene and stops: nothing is run or written. A mistake in the
     second block of a list of grids (keys other than the first block's) is reported at its value.
