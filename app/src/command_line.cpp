@@ -9,10 +9,12 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include <boost/program_options.hpp>
 
+#include "thicket/app/command_failure.hpp"
 #include "thicket/app/fit_command.hpp"
 #include "thicket/app/graph_command.hpp"
 #include "thicket/app/option_parsing.hpp"
@@ -127,6 +129,7 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
   register_builtins(registry);
   load_plugins(scene_file, overrides, plugins, registry);
   const Scene scene = load_scene(scene_file, overrides, registry);
+  const Settings& particles = scene.root.section("particles");
   RunOptions run_options;
   run_options.output_path = default_output_path(scene, output);
   // validate writes nothing, so an existing output file is no reason to refuse the scene.
@@ -135,7 +138,6 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
     // No output of a run may be one of its inputs, nor the summary its output; the summary
     // obeys --overwrite as the output file does.
     std::vector<CommandInput> inputs{{scene_file, "the scene"}};
-    const Settings& particles = scene.root.section("particles");
     if (particles.has("from")) inputs.push_back({particles.text("from"), "particles.from"});
     check_writable_output(run_options.output_path, "output", true, inputs);
     if (!summary_file.empty()) {
@@ -145,7 +147,13 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
   }
   // Validation prepares the run exactly as `run` does (physics, packing, observers), so
   // whatever `run` would refuse, `validate` refuses too; it only stops short of the output file.
-  SimulationRun run(scene, registry, run_options);
+  const std::string preparing =
+      "preparing the run of " + scene_file +
+      (particles.has("count") ? " (packing particles.count " + std::to_string(particles.integer("count")) + " spheres)"
+                              : "");
+  std::optional<SimulationRun> prepared;
+  while_doing(preparing, [&] { prepared.emplace(scene, registry, run_options); });
+  SimulationRun& run = *prepared;
   if (validate_only) {
     out << scene_file << ": valid\n" << scene.resolved_yaml << "\n";
     for (const auto& [key, value] : run.physics().facts()) out << "# " << key << " = " << value << "\n";
@@ -159,7 +167,8 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
   const bool terminal = isatty(STDERR_FILENO) != 0;
   const ProgressStyle style = quiet ? ProgressStyle::none : (terminal ? ProgressStyle::bar : ProgressStyle::lines);
   auto progress = make_progress(style, err, run.end_strain(), run.physics().particle_count());
-  const RunReport report = run.execute(progress.get());
+  const RunReport report =
+      while_doing("running " + scene_file + " into " + run_options.output_path, [&] { return run.execute(progress.get()); });
 
   bool summary_written = true;
   if (!summary_file.empty()) {
@@ -202,6 +211,13 @@ int command_list(const std::vector<std::string>& arguments, std::ostream& out) {
   return exit_ok;
 }
 
+// `thicket run scene.yaml -o out.h5`, as typed: what the last-resort messages say was running.
+std::string command_text(const std::vector<std::string>& arguments) {
+  std::string text = "thicket";
+  for (const std::string& argument : arguments) text += " " + argument;
+  return "`" + text + "`";
+}
+
 }  // namespace
 
 int run_command_line(const std::vector<std::string>& arguments, std::ostream& out, std::ostream& err) {
@@ -231,8 +247,20 @@ int run_command_line(const std::vector<std::string>& arguments, std::ostream& ou
   } catch (const po::error& error) {
     err << "thicket: " << error.what() << "\n" << usage_text;
     return exit_bad_input;
+  } catch (const CommandFailure& failure) {
+    err << "thicket " << arguments[0] << ": " << failure.what() << "\n";
+    return exit_bad_input;
+  } catch (const std::bad_alloc&) {
+    // The last resort: no step said what it was doing, so the whole command line is named.
+    err << "thicket " << arguments[0] << ": not enough memory for " << command_text(arguments) << "\n";
+    return exit_bad_input;
+  } catch (const std::logic_error& error) {
+    err << "thicket " << arguments[0] << ": internal error in " << command_text(arguments) << ": " << error.what()
+        << " (please report it with the input)\n";
+    return exit_bad_input;
   } catch (const std::exception& error) {
-    err << "thicket: " << error.what() << "\n";
+    // The commands' own messages (an output that exists, an unreadable file) name their files.
+    err << "thicket " << arguments[0] << ": " << error.what() << "\n";
     return exit_bad_input;
   }
 }

@@ -1,5 +1,6 @@
 #include "thicket/app/graph_command.hpp"
 
+#include <charconv>
 #include <ostream>
 #include <sstream>
 
@@ -20,9 +21,11 @@ namespace {
 
 std::int64_t parse_snapshot(const std::string& text) {
   if (text == "last") return -1;
-  std::size_t used = 0;
-  const long long k = std::stoll(text, &used);
-  if (used != text.size() || k < 0) throw po::error("--snapshot expects a number >= 0 or 'last', got '" + text + "'");
+  std::int64_t k = 0;
+  const auto [end, status] = std::from_chars(text.data(), text.data() + text.size(), k);
+  if (text.empty() || status != std::errc() || end != text.data() + text.size() || k < 0) {
+    throw po::error("--snapshot expects a snapshot number (0, 1, ...) or 'last', got '" + text + "'");
+  }
   return k;
 }
 

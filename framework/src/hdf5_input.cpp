@@ -96,6 +96,10 @@ Hdf5Input::Hdf5Input(const std::string& path) : path_(path), file_(std::make_uni
   if (!std::filesystem::exists(path, error)) {
     throw std::runtime_error("cannot open " + path + ": no such file");
   }
+  // HDF5's own message for a folder is its error stack (time, file descriptor, errno, buffer).
+  if (std::filesystem::is_directory(path, error)) {
+    throw std::runtime_error("cannot open " + path + ": a folder, not an HDF5 file");
+  }
   file_->file = hdf5::FileHandle(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT));
   if (file_->file.get() < 0) {
     throw std::runtime_error("cannot open " + path + " as HDF5: " + hdf5::last_error_message());

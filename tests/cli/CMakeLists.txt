@@ -10,6 +10,7 @@ set(cli_cases
   a_refused_overwrite_leaves_a_running_file_alone
   no_command_writes_over_its_inputs_or_an_unasked_file
   a_run_that_would_do_nothing_is_refused
+  no_library_text_reaches_the_user
   observers_do_not_change_the_trajectory
   same_seed_same_result
   sigkill_leaves_a_readable_file

@@ -298,6 +298,56 @@ def a_run_that_would_do_nothing_is_refused(ctx):
         check(not os.path.exists(out), f"{override}: an output file was made")
 
 
+LIBRARY_TEXTS = ("stoll", "stoull", "stod", "_M_", "std::", "bad_alloc", "filesystem error", "basic_string")
+
+
+def no_library_text_reaches_the_user(ctx):
+    """Bad input of every kind is one message in the user's terms (the key or option, what was
+    expected, what was found), exit 1, and no output file: never a C++ library's what()."""
+    scene = ctx.small_scene("lib.yaml", strain=0.05, observers="  - {type: rheology, every: {strain: 0.01}}\n")
+    scene_cases = [
+        # (--set, key of the located error, fragment of the message)
+        ("particles.diameters=[1.0e-320, 1.4]", "particles.diameters", "finite, nonzero"),
+        ("particles.diameters=[1, 10]", "particles.count", "at least one sphere of each diameter"),
+        ("particles.volume_ratio=[1.0e307, 1]", "particles.volume_ratio", "0 spheres of d = 1.4"),
+        ("particles.count=100000000000", "particles.count", "got 100000000000"),
+        ("observers[0].name=a/b", "observers[0].name", "letters, digits, '_' and '-'"),
+        ("observers[0].name=a.b", "observers[0].name", "letters, digits, '_' and '-'"),
+        ("observers[99999999999999999999999].name=x", "observers[99999999999999999999999].name", "a key path"),
+    ]
+    for override, key, fragment in scene_cases:
+        for command in ("validate", "run"):
+            out = ctx.path("lib.h5")
+            args = (command, scene, "--set", override) + (("-o", out, "--quiet") if command == "run" else ())
+            result = ctx.run(*args, expect=1)
+            match = first_error(result.stderr)
+            check(match["key"] == key and fragment in result.stderr, f"{command} --set {override}: {result.stderr}")
+            check(not any(text in result.stderr for text in LIBRARY_TEXTS), result.stderr)
+            check(not os.path.exists(out), f"{command} --set {override}: an output file was made")
+
+    # A second YAML document is not ignored: an error at its start.
+    text = SMALL_SCENE.format(seed=1, strain=0.05, observers="  []") + "---\nrun: {strain: 5}\n"
+    two = ctx.scene("two.yaml", text)
+    result = ctx.run("validate", two, expect=1)
+    line, _ = line_of(text, "run: {strain: 5}")
+    check(result.stderr.startswith(f"{two}:{line}:1: expected one YAML document"), result.stderr)
+
+    ctx.run("run", scene, "-o", ctx.path("done.h5"), "--quiet")
+    for snapshot in ("abc", "99999999999999999999", "1.5"):
+        result = ctx.run("graph", ctx.path("done.h5"), "--snapshot", snapshot, "--stats", expect=1)
+        check("--snapshot expects a snapshot number" in result.stderr and f"got '{snapshot}'" in result.stderr,
+              result.stderr)
+    for bad in (ctx.workdir,):
+        result = ctx.run("graph", bad, "--stats", expect=1)
+        check("a folder, not an HDF5 file" in result.stderr and "errno" not in result.stderr, result.stderr)
+    # A sweep whose output folder cannot be made (under a file) says so before any point runs.
+    ctx.scene("sweep.yaml", "base: lib.yaml\noutput: lib.yaml/points\ngrid: {seed: [1, 2]}\n")
+    result = ctx.run("sweep", ctx.path("sweep.yaml"), expect=1)
+    check("cannot make the output folder" in result.stderr and "lib.yaml/points" in result.stderr, result.stderr)
+    for result_text in (result.stderr,):
+        check(not any(text in result_text for text in LIBRARY_TEXTS), result_text)
+
+
 def final(path, name):
     with h5py.File(path, "r") as f:
         return f["final"][name][:]
