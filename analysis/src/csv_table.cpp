@@ -4,8 +4,10 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <stdexcept>
 #include <istream>
 #include <string_view>
+#include <utility>
 
 #include "thicket/analysis/errors.hpp"
 
@@ -101,9 +103,34 @@ std::size_t CsvTable::index_of(const std::string& name) const {
   return static_cast<std::size_t>(it - names_.begin());
 }
 
+CsvTable CsvTable::from_rows(std::string source, std::vector<std::string> names, std::vector<SourcedRow> rows) {
+  CsvTable table;
+  table.source_ = std::move(source);
+  table.names_ = std::move(names);
+  for (SourcedRow& sourced : rows) {
+    if (sourced.cells.size() != table.names_.size()) {
+      throw std::invalid_argument("CsvTable::from_rows: a row of another width");
+    }
+    Row row{sourced.line, {}, std::move(sourced.label), std::move(sourced.file), sourced.column};
+    for (SourcedCell& cell : sourced.cells) {
+      if (cell.line == 0) {  // a value the row lacks is reported where the row is
+        row.cells.push_back(Cell{std::move(cell.text), row.column, row.file, row.line});
+      } else {
+        row.cells.push_back(Cell{std::move(cell.text), cell.column, std::move(cell.file), cell.line});
+      }
+    }
+    table.rows_.push_back(std::move(row));
+  }
+  return table;
+}
+
 std::string CsvTable::location(const Row& row, std::size_t column_index) const {
-  return source_ + ":" + std::to_string(row.line) + ":" + std::to_string(row.cells[column_index].column) + ": column '" +
-         names_[column_index] + "'";
+  const Cell& cell = row.cells[column_index];
+  const std::string& file = !cell.file.empty() ? cell.file : !row.file.empty() ? row.file : source_;
+  const std::size_t line = cell.line != 0 ? cell.line : row.line;
+  std::string where = file + ":" + std::to_string(line) + ":" + std::to_string(cell.column) + ": column '" +
+                      names_[column_index] + "'";
+  return row.label.empty() ? where : where + " of " + row.label;
 }
 
 std::vector<double> CsvTable::numbers(const std::string& name) const {
@@ -117,22 +144,38 @@ std::vector<double> CsvTable::numbers(const std::string& name) const {
     double value = 0.0;
     const auto [end, status] = std::from_chars(text.data() + skip, text.data() + text.size(), value);
     if (text.empty() || status != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
-      throw DataError(location(row, index) + ": expected a finite number, got '" + text + "'");
+      const bool lacked = text.empty() && !row.label.empty();  // not in the point's set or summary
+      throw DataError(location(row, index) + ": expected a finite number, got " +
+                      (lacked ? std::string("no value") : "'" + text + "'"));
     }
     values.push_back(value);
   }
   return values;
 }
 
-std::vector<double> CsvTable::positive_numbers(const std::string& name) const {
+template <typename Accept>
+std::vector<double> CsvTable::numbers_that(const std::string& name, Accept accept, const std::string& expected) const {
   std::vector<double> values = numbers(name);
   const std::size_t index = index_of(name);
   for (std::size_t i = 0; i < values.size(); ++i) {
-    if (values[i] <= 0.0) {
-      throw DataError(location(rows_[i], index) + ": expected a number > 0, got '" + rows_[i].cells[index].text + "'");
+    if (!accept(values[i])) {
+      throw DataError(location(rows_[i], index) + ": expected " + expected + ", got '" + rows_[i].cells[index].text +
+                      "'");
     }
   }
   return values;
+}
+
+std::vector<double> CsvTable::positive_numbers(const std::string& name) const {
+  return numbers_that(name, [](double value) { return value > 0.0; }, "a number > 0");
+}
+
+std::vector<double> CsvTable::non_negative_numbers(const std::string& name) const {
+  return numbers_that(name, [](double value) { return value >= 0.0; }, "a number >= 0");
+}
+
+std::vector<double> CsvTable::volume_fractions(const std::string& name) const {
+  return numbers_that(name, [](double value) { return value > 0.0 && value < 1.0; }, "a volume fraction in (0, 1)");
 }
 
 }  // namespace thicket::analysis

@@ -82,11 +82,25 @@ struct Columns {
   std::vector<double> y;
   std::vector<double> error;
 };
+// What a column's values must be for the fit to mean anything; a value outside is refused
+// naming its row (a negative density or volume fraction would otherwise be fitted).
+enum class Values { any, positive, non_negative, volume_fraction };
+
+std::vector<double> read_values(const analysis::CsvTable& table, const std::string& name, Values values) {
+  switch (values) {
+    case Values::positive: return table.positive_numbers(name);
+    case Values::non_negative: return table.non_negative_numbers(name);
+    case Values::volume_fraction: return table.volume_fractions(name);
+    case Values::any: break;
+  }
+  return table.numbers(name);
+}
+
 Columns read_columns(const analysis::CsvTable& table, const std::vector<std::string>& names, bool error_required,
-                     bool x_positive, bool y_positive) {
+                     Values x_values, Values y_values) {
   Columns columns;
-  columns.x = x_positive ? table.positive_numbers(names[0]) : table.numbers(names[0]);
-  columns.y = y_positive ? table.positive_numbers(names[1]) : table.numbers(names[1]);
+  columns.x = read_values(table, names[0], x_values);
+  columns.y = read_values(table, names[1], y_values);
   if (names.size() > 2 && (error_required || table.has_column(names[2]))) columns.error = table.positive_numbers(names[2]);
   return columns;
 }
@@ -149,7 +163,7 @@ void run_fit(const FitKind& kind, const analysis::CsvTable& table, const std::ve
       fit_options.fixed_exponent = parse_number(options.exponent, "--exponent");
       if (!(*fit_options.fixed_exponent < 0.0)) throw UsageError("--exponent must be < 0 (a divergence), got " + options.exponent);
     }
-    const Columns data = read_columns(table, columns, error_required, false, true);
+    const Columns data = read_columns(table, columns, error_required, Values::volume_fraction, Values::positive);
     const analysis::ViscosityFit fit = analysis::fit_viscosity(data.x, data.y, data.error, fit_options);
     yaml << YAML::Key << "rows" << YAML::Value << fit.quality.rows;
     emit_value(yaml, "phi_J", fit.phi_J);
@@ -160,7 +174,7 @@ void run_fit(const FitKind& kind, const analysis::CsvTable& table, const std::ve
     if (!options.phi_J) throw UsageError("jamming-contacts needs --phi-j (from `thicket fit viscosity`)");
     if (!(options.window > 0.0)) throw UsageError("--window must be > 0");
     if (!(options.phi_J_stderr >= 0.0)) throw UsageError("--phi-j-stderr must be >= 0");
-    const Columns data = read_columns(table, columns, error_required, false, false);
+    const Columns data = read_columns(table, columns, error_required, Values::volume_fraction, Values::any);
     const analysis::JammingContactsFit fit =
         analysis::fit_jamming_contacts(data.x, data.y, data.error, {*options.phi_J, options.phi_J_stderr, options.window});
     yaml << YAML::Key << "rows" << YAML::Value << fit.quality.rows;
@@ -170,14 +184,14 @@ void run_fit(const FitKind& kind, const analysis::CsvTable& table, const std::ve
     emit_value(yaml, "slope", fit.slope);
     emit_quality(yaml, fit.quality);
   } else if (name == "jamming-relation") {
-    const Columns data = read_columns(table, columns, error_required, false, true);
+    const Columns data = read_columns(table, columns, error_required, Values::volume_fraction, Values::positive);
     const analysis::JammingRelationFit fit = analysis::fit_jamming_relation(data.x, data.y, data.error);
     yaml << YAML::Key << "rows" << YAML::Value << fit.quality.rows;
     emit_value(yaml, "q", fit.q);
     emit_quality(yaml, fit.quality);
   } else if (name == "contact-deficit") {
     if (!(options.min_delta_phi <= options.max_delta_phi)) throw UsageError("--min-delta-phi is above --max-delta-phi");
-    const Columns data = read_columns(table, columns, error_required, true, false);
+    const Columns data = read_columns(table, columns, error_required, Values::positive, Values::any);
     const analysis::ContactDeficitFit fit =
         analysis::fit_contact_deficit(data.x, data.y, data.error, {options.min_delta_phi, options.max_delta_phi});
     yaml << YAML::Key << "rows" << YAML::Value << fit.quality.rows;
@@ -186,7 +200,7 @@ void run_fit(const FitKind& kind, const analysis::CsvTable& table, const std::ve
     emit_quality(yaml, fit.quality);
   } else if (name == "force-distribution") {
     if (options.dip && options.pure_exponential) throw UsageError("--dip and --pure-exponential exclude each other");
-    const Columns data = read_columns(table, columns, error_required, false, false);
+    const Columns data = read_columns(table, columns, error_required, Values::non_negative, Values::non_negative);
     const analysis::ForceDistributionFit fit =
         analysis::fit_force_distribution(data.x, data.y, data.error, {options.pure_exponential, options.dip});
     yaml << YAML::Key << "rows" << YAML::Value << fit.quality.rows;
@@ -206,7 +220,7 @@ void run_fit(const FitKind& kind, const analysis::CsvTable& table, const std::ve
       throw UsageError(error.what());
     }
     if (!(*options.sigma_star > 0.0)) throw UsageError("--sigma-star must be > 0");
-    const Columns data = read_columns(table, columns, error_required, true, false);
+    const Columns data = read_columns(table, columns, error_required, Values::positive, Values::any);
     const analysis::FrictionalFractionFit fit =
         analysis::fit_frictional_fraction(data.x, data.y, data.error, {distribution, *options.sigma_star});
     yaml << YAML::Key << "rows" << YAML::Value << fit.quality.rows;
@@ -271,9 +285,7 @@ int fit(const std::vector<std::string>& arguments, std::ostream& out) {
 
   // A sweep's index.yaml is read as the table of its complete points (sweep_table.hpp).
   const bool sweep_index = file.size() > 5 && file.compare(file.size() - 5, 5, ".yaml") == 0;
-  std::istringstream sweep_rows(sweep_index ? sweep_table_csv(file) : std::string());
-  const analysis::CsvTable table =
-      sweep_index ? analysis::CsvTable::parse(sweep_rows, file) : analysis::CsvTable::read_file(file);
+  const analysis::CsvTable table = sweep_index ? sweep_table(file) : analysis::CsvTable::read_file(file);
   YAML::Emitter yaml;
   yaml.SetDoublePrecision(10);
   yaml << YAML::BeginMap;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <map>
-#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -17,27 +16,36 @@ bool is_number(const YAML::Node& node) {
   return node.IsScalar() && YAML::convert<double>::decode(node, value);
 }
 
-// The summary's numbers, flattened to column names.
-void flatten(const YAML::Node& node, const std::string& prefix, std::map<std::string, std::string>& row) {
+using Cell = analysis::CsvTable::SourcedCell;
+
+Cell cell_of(const YAML::Node& node, const std::string& file) {
+  const YAML::Mark mark = node.Mark();
+  return {node.Scalar(), file, mark.is_null() ? 0u : static_cast<std::size_t>(mark.line + 1),
+          mark.is_null() ? 0u : static_cast<std::size_t>(mark.column + 1)};
+}
+
+// The summary's numbers, flattened to column names, each with where it is in the summary file.
+void flatten(const YAML::Node& node, const std::string& prefix, const std::string& file,
+             std::map<std::string, Cell>& row) {
   if (!node.IsMap()) return;
   if (node["mean"] && is_number(node["mean"])) {
-    row[prefix] = node["mean"].Scalar();
-    if (node["stderr"] && is_number(node["stderr"])) row[prefix + ".stderr"] = node["stderr"].Scalar();
+    row[prefix] = cell_of(node["mean"], file);
+    if (node["stderr"] && is_number(node["stderr"])) row[prefix + ".stderr"] = cell_of(node["stderr"], file);
     return;
   }
   for (const auto& entry : node) {
     const std::string name = prefix.empty() ? entry.first.as<std::string>() : prefix + "." + entry.first.as<std::string>();
     if (is_number(entry.second)) {
-      row[name] = entry.second.Scalar();
+      row[name] = cell_of(entry.second, file);
     } else {
-      flatten(entry.second, name, row);
+      flatten(entry.second, name, file, row);
     }
   }
 }
 
 }  // namespace
 
-std::string sweep_table_csv(const std::string& index_path) {
+analysis::CsvTable sweep_table(const std::string& index_path) {
   YAML::Node index;
   try {
     index = YAML::LoadFile(index_path);
@@ -48,40 +56,44 @@ std::string sweep_table_csv(const std::string& index_path) {
     throw std::runtime_error(index_path + ": not a sweep index (no list of points)");
   }
   const std::filesystem::path folder = std::filesystem::path(index_path).parent_path();
-  std::vector<std::map<std::string, std::string>> rows;
+  struct PointRow {
+    Cell place;  // the point's entry in the index
+    std::map<std::string, Cell> values;
+  };
+  std::vector<PointRow> rows;
   std::vector<std::string> columns{"point"};
   const auto add_column = [&](const std::string& name) {
     if (std::find(columns.begin(), columns.end(), name) == columns.end()) columns.push_back(name);
   };
   for (const auto& point : index["points"]) {
     if (point["status"].as<std::string>("") != "complete") continue;
-    std::map<std::string, std::string> row;
-    row["point"] = point["name"].as<std::string>();
+    PointRow row;
+    row.place = cell_of(point["name"], index_path);
+    row.values["point"] = row.place;
     for (const auto& entry : point["set"]) {
       if (!is_number(entry.second)) continue;
-      row[entry.first.as<std::string>()] = entry.second.Scalar();
+      row.values[entry.first.as<std::string>()] = cell_of(entry.second, index_path);
       add_column(entry.first.as<std::string>());
     }
     const std::string summary = (folder / point["summary"].as<std::string>()).string();
     try {
-      flatten(YAML::LoadFile(summary), "", row);
+      flatten(YAML::LoadFile(summary), "", summary, row.values);
     } catch (const YAML::Exception& error) {
       throw std::runtime_error(summary + ": not a readable summary (" + error.msg + ")");
     }
-    for (const auto& [name, value] : row) add_column(name);
+    for (const auto& [name, value] : row.values) add_column(name);
     rows.push_back(std::move(row));
   }
-  std::ostringstream csv;
-  for (std::size_t k = 0; k < columns.size(); ++k) csv << (k ? "," : "") << columns[k];
-  csv << "\n";
-  for (const auto& row : rows) {
-    for (std::size_t k = 0; k < columns.size(); ++k) {
-      const auto found = row.find(columns[k]);
-      csv << (k ? "," : "") << (found == row.end() ? "nan" : found->second);
+  std::vector<analysis::CsvTable::SourcedRow> table_rows;
+  for (PointRow& row : rows) {
+    analysis::CsvTable::SourcedRow sourced{row.place.text, index_path, row.place.line, row.place.column, {}};
+    for (const std::string& column : columns) {
+      const auto found = row.values.find(column);
+      sourced.cells.push_back(found == row.values.end() ? Cell{} : found->second);
     }
-    csv << "\n";
+    table_rows.push_back(std::move(sourced));
   }
-  return csv.str();
+  return analysis::CsvTable::from_rows(index_path, columns, std::move(table_rows));
 }
 
 }  // namespace thicket::app

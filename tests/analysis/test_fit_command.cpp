@@ -208,6 +208,60 @@ TEST_F(FitCommand, DataMistakesSayWhere) {
   }
 }
 
+TEST_F(FitCommand, ANegativeDensityOrVolumeFractionIsRefusedAtItsRow) {
+  // A pdf is a density (>= 0) and phi a volume fraction (in (0, 1)): fitted as numbers they gave
+  // parameters for data that cannot be.
+  const std::string pdf = write("pdf.csv", "theta,pdf\n0.5,0.6\n1.0,-0.4\n1.5,0.2\n2.0,0.1\n");
+  CommandResult result = run({"force-distribution", pdf, "--pure-exponential"});
+  EXPECT_EQ(result.code, 1) << result.out;
+  EXPECT_EQ(result.err, "thicket fit: " + pdf + ":3:5: column 'pdf': expected a number >= 0, got '-0.4'\n");
+  const std::string phi = write("phi.csv", "phi,eta_s\n-0.5,140\n0.52,250\n0.54,560\n");
+  result = run({"viscosity", phi});
+  EXPECT_EQ(result.code, 1) << result.out;
+  EXPECT_EQ(result.err,
+            "thicket fit: " + phi + ":2:1: column 'phi': expected a volume fraction in (0, 1), got '-0.5'\n");
+  EXPECT_EQ(run({"jamming-contacts", phi, "--phi-j", "0.58"}).code, 1);
+}
+
+TEST_F(FitCommand, ASweepIndexsRefusedValueIsNamedWhereItIsWrittenAndByItsPoint) {
+  // The index of a sweep with a negative volume fraction in its grid and a summary that lacks
+  // eta_s: the messages point into index.yaml and the summary, within their lines.
+  const std::string index =
+      write("index.yaml", "keys: [volume_fraction]\npoints:\n"
+                          "  - {name: point-0000, summary: p0.yaml, status: complete, set: {volume_fraction: 0.5}}\n"
+                          "  - {name: point-0001, summary: p1.yaml, status: complete, set: {volume_fraction: -0.52}}\n"
+                          "  - {name: point-0002, summary: p2.yaml, status: complete, set: {volume_fraction: 0.54}}\n");
+  write("p0.yaml", "rheology:\n  eta_s: {mean: 140, stderr: 1}\n");
+  write("p1.yaml", "rheology:\n  eta_s: {mean: 250, stderr: 1}\n");
+  write("p2.yaml", "rheology:\n  eta_s: {mean: -560, stderr: 1}\n");
+  // "thicket fit: FILE:LINE:COLUMN: ..." -> the text of FILE at LINE, COLUMN starts with `value`.
+  const auto points_at = [](const std::string& message, const std::string& value) {
+    const std::string located = message.substr(std::string("thicket fit: ").size());
+    const std::size_t end_of_file = located.find(".yaml:") + 5;
+    const int line = std::stoi(located.substr(end_of_file + 1));
+    const int column = std::stoi(located.substr(located.find(':', end_of_file + 1) + 1));
+    std::ifstream in(located.substr(0, end_of_file));
+    std::string text;
+    for (int k = 0; k < line; ++k) std::getline(in, text);
+    return column >= 1 && static_cast<std::size_t>(column) <= text.size() &&
+           text.compare(column - 1, value.size(), value) == 0;
+  };
+  CommandResult result = run({"viscosity", index, "--columns", "volume_fraction,rheology.eta_s"});
+  EXPECT_EQ(result.code, 1);
+  EXPECT_EQ(result.err, "thicket fit: " + index +
+                            ":4:83: column 'volume_fraction' of point-0001: expected a volume fraction in (0, 1), got "
+                            "'-0.52'\n");
+  EXPECT_TRUE(points_at(result.err, "-0.52")) << result.err;
+  write("p1.yaml", "rheology:\n  eta_s: {mean: 250, stderr: 1}\n");
+  write("index.yaml", "keys: [volume_fraction]\npoints:\n"
+                      "  - {name: point-0000, summary: p0.yaml, status: complete, set: {volume_fraction: 0.5}}\n"
+                      "  - {name: point-0002, summary: p2.yaml, status: complete, set: {volume_fraction: 0.54}}\n");
+  result = run({"viscosity", index, "--columns", "volume_fraction,rheology.eta_s"});
+  EXPECT_EQ(result.err, "thicket fit: " + (directory_ / "p2.yaml").string() +
+                            ":2:17: column 'rheology.eta_s' of point-0002: expected a number > 0, got '-560'\n");
+  EXPECT_TRUE(points_at(result.err, "-560")) << result.err;
+}
+
 TEST_F(FitCommand, HelpListsTheKinds) {
   const CommandResult result = run({"--help"});
   EXPECT_EQ(result.code, 0);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "thicket/analysis/errors.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -24,18 +26,25 @@ TEST(SweepTable, OneRowPerCompletePointWithGridKeysAndSummaryFigures) {
   std::ofstream(folder / "point-0000.summary.yaml")
       << "rheology:\n  eta_s: {mean: 12.5, stderr: 0.5, samples: 100}\nrun: {wall_seconds: 3, status: complete}\n";
   std::ofstream(folder / "point-0002.summary.yaml") << "rheology:\n  eta_s: {mean: 20, stderr: 1, samples: 90}\n";
-  const std::string csv = sweep_table_csv((folder / "index.yaml").string());
+  const analysis::CsvTable table = sweep_table((folder / "index.yaml").string());
   std::filesystem::remove_all(folder);
-  std::istringstream lines(csv);
-  std::string header, first, second, extra;
-  std::getline(lines, header);
-  std::getline(lines, first);
-  std::getline(lines, second);
-  EXPECT_FALSE(std::getline(lines, extra)) << csv;  // the failed point is left out
+  EXPECT_EQ(table.row_count(), 2u);  // the failed point is left out
   // The text grid value (model) and the text summary entry (run.status) are not columns.
-  EXPECT_EQ(header, "point,volume_fraction,rheology.eta_s,rheology.eta_s.stderr,run.wall_seconds") << csv;
-  EXPECT_EQ(first, "point-0000,0.5,12.5,0.5,3");
-  EXPECT_EQ(second, "point-0002,0.55,20,1,nan");  // a figure the point lacks is nan
+  const std::vector<std::string> header{"point", "volume_fraction", "rheology.eta_s", "rheology.eta_s.stderr",
+                                        "run.wall_seconds"};
+  EXPECT_EQ(table.column_names(), header);
+  EXPECT_EQ(table.numbers("volume_fraction"), (std::vector<double>{0.5, 0.55}));
+  EXPECT_EQ(table.numbers("rheology.eta_s"), (std::vector<double>{12.5, 20}));
+  EXPECT_EQ(table.numbers("rheology.eta_s.stderr"), (std::vector<double>{0.5, 1}));
+  // A figure the point lacks is refused naming the point, at its entry in the index.
+  try {
+    (void)table.numbers("run.wall_seconds");
+    ADD_FAILURE() << "a missing figure was read";
+  } catch (const analysis::DataError& error) {
+    EXPECT_EQ(std::string(error.what()), (folder / "index.yaml").string() +
+                                             ":5:12: column 'run.wall_seconds' of point-0002: expected a finite "
+                                             "number, got no value");
+  }
 }
 
 }  // namespace
