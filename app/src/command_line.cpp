@@ -167,8 +167,8 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
   const bool terminal = isatty(STDERR_FILENO) != 0;
   const ProgressStyle style = quiet ? ProgressStyle::none : (terminal ? ProgressStyle::bar : ProgressStyle::lines);
   auto progress = make_progress(style, err, run.end_strain(), run.physics().particle_count());
-  const RunReport report =
-      while_doing("running " + scene_file + " into " + run_options.output_path, [&] { return run.execute(progress.get()); });
+  const RunReport report = while_doing("running " + scene_file + " into " + run_options.output_path,
+                                       [&] { return run.execute(progress.get()); });
 
   bool summary_written = true;
   if (!summary_file.empty()) {

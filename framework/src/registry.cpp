@@ -121,7 +121,8 @@ std::shared_ptr<const ParameterSchema> Registry::trigger_schema() {
   auto schema = std::make_shared<ParameterSchema>("observer", "the keys every observer entry accepts");
   schema->add(required(declare("type", ParameterType::text, "which observer this entry runs (one of the observers)")));
   schema->add(with_default(
-      declare("name", ParameterType::text, "output group /observers/<name>/ and summary prefix: letters, digits, _ and -; empty = the type"),
+      declare("name", ParameterType::text,
+              "output group /observers/<name>/ and summary prefix: letters, digits, _ and -; empty = the type"),
       "\"\""));
   schema->add(of_section(declare("every", ParameterType::section, "observe periodically: strain | steps"), every));
   schema->add(of_section(declare("at", ParameterType::section, "observe at listed strains"), at));

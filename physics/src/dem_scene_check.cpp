@@ -55,7 +55,8 @@ void check_species_mix(const Settings& scene, const Settings& particles) {
     const std::string expected =
         "at least one sphere of each diameter: with count " + std::to_string(total) + " and " + mix + " d = " +
         number_text(diameters[k]) + " gets " + number_text(static_cast<double>(total) * fractions[k]) + " spheres; " +
-        count_remedy + "give d = " + number_text(diameters[k]) + " a larger share of volume_ratio, or drop it from diameters";
+        count_remedy + "give d = " + number_text(diameters[k]) +
+        " a larger share of volume_ratio, or drop it from diameters";
     const std::string got = " (0 spheres of d = " + number_text(diameters[k]) + ")";
     if (ratio_given) particles.fail("volume_ratio", expected, list_text(ratios) + got);
     particles.fail("count", expected, std::to_string(total) + got);
