@@ -10,6 +10,7 @@ set(cli_cases
   a_refused_overwrite_leaves_a_running_file_alone
   no_command_writes_over_its_inputs_or_an_unasked_file
   a_run_that_would_do_nothing_is_refused
+  no_library_text_reaches_the_user
   observers_do_not_change_the_trajectory
   same_seed_same_result
   sigkill_leaves_a_readable_file
@@ -65,7 +66,8 @@ endforeach()
 foreach(case IN ITEMS sweep_runs_resumes_and_redoes_half_written sweep_killed_mid_point_is_resumed
                       a_stopped_sweep_stops_its_points_and_continues_them two_sweeps_on_one_folder_never_run_a_point_twice
                       sweep_with_a_bad_point_runs_nothing sweep_under_mpirun_splits_the_points
-                      sweep_check_validates_without_running)
+                      sweep_check_validates_without_running
+                      sweep_point_the_physics_refuses_is_failed_with_its_message)
   add_test(NAME cli.${case}
            COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_tests.py ${case}
                    --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
