@@ -13,6 +13,10 @@ namespace {
 // searched whole: in place, so the per-particle query of a list build allocates nothing.
 using CellColumns = boost::container::small_vector<std::int32_t, 8>;
 
+// 2^21 cells per axis keep a cell's key, (cz ny + cy) nx + cx, below 2^63. (Memory does not
+// need a cap: the table is dense only for at most dense_cells_per_particle cells per particle.)
+constexpr double max_cells_per_axis = 2097152.0;
+
 std::int32_t positive_mod(std::int32_t a, std::int32_t n) {
   const std::int32_t r = a % n;
   return r < 0 ? r + n : r;
@@ -34,20 +38,33 @@ void covered_cells(double lo, double hi, double width, std::int32_t count, bool 
 
 }  // namespace
 
-CellGrid::CellGrid(const Vec3& box_size, double min_cell_width)
+CellGrid::CellGrid(const Vec3& box_size, double min_cell_width, std::size_t expected_particles)
     : box_size_(box_size), width_(box_size), min_cell_width_(min_cell_width) {
   if (!(min_cell_width > 0.0)) throw std::invalid_argument("CellGrid: the cell width must be positive");
+  double cells = 1.0;
   for (int axis = 0; axis < 3; ++axis) {
     const double fit = std::floor(box_size[axis] / min_cell_width);
-    // Many cells only cost memory; cap them so a tiny cutoff cannot exhaust it.
-    counts_[axis] = static_cast<std::int32_t>(std::clamp(fit, 1.0, 1024.0));
+    counts_[axis] = static_cast<std::int32_t>(std::clamp(fit, 1.0, max_cells_per_axis));
     width_[axis] = box_size[axis] / counts_[axis];
+    cells *= counts_[axis];
   }
-  cells_.resize(static_cast<std::size_t>(counts_[0]) * counts_[1] * counts_[2]);
+  if (cells <= static_cast<double>(dense_cells_per_particle) * static_cast<double>(expected_particles)) {
+    dense_cell_.assign(static_cast<std::size_t>(cells), no_cell);
+  } else {
+    hashed_cell_.reserve(expected_particles);
+  }
+  members_.reserve(std::min<std::size_t>(expected_particles, static_cast<std::size_t>(cells)));
 }
 
 void CellGrid::clear() {
-  for (auto& cell : cells_) cell.clear();
+  std::fill(dense_cell_.begin(), dense_cell_.end(), no_cell);
+  hashed_cell_.clear();
+  members_.clear();
+}
+
+std::uint32_t CellGrid::hashed_occupied_cell(CellKey key) const {
+  const auto found = hashed_cell_.find(key);
+  return found == hashed_cell_.end() ? no_cell : found->second;
 }
 
 std::int32_t CellGrid::cell_coordinate(double x, int axis) const {
@@ -55,14 +72,20 @@ std::int32_t CellGrid::cell_coordinate(double x, int axis) const {
   return std::clamp(c, 0, counts_[axis] - 1);
 }
 
-std::uint32_t CellGrid::flat_index(std::int32_t cx, std::int32_t cy, std::int32_t cz) const {
-  return static_cast<std::uint32_t>((cz * counts_[1] + cy) * counts_[0] + cx);
-}
-
 void CellGrid::insert(std::uint32_t index, const Vec3& position) {
-  cells_[flat_index(cell_coordinate(position.x(), 0), cell_coordinate(position.y(), 1),
-                    cell_coordinate(position.z(), 2))]
-      .push_back(index);
+  const CellKey key = key_of(cell_coordinate(position.x(), 0), cell_coordinate(position.y(), 1),
+                             cell_coordinate(position.z(), 2));
+  std::uint32_t cell = occupied_cell(key);
+  if (cell == no_cell) {
+    cell = static_cast<std::uint32_t>(members_.size());
+    members_.emplace_back();
+    if (dense_cell_.empty()) {
+      hashed_cell_.emplace(key, cell);
+    } else {
+      dense_cell_[key] = cell;
+    }
+  }
+  members_[cell].push_back(index);
 }
 
 void CellGrid::cells_near(const Vec3& point, double range, const LeesEdwardsBox& box,
@@ -84,7 +107,10 @@ void CellGrid::cells_near(const Vec3& point, double range, const LeesEdwardsBox&
   const auto visit_layer = [&](std::int32_t cy, double shift) {
     covered_cells(point.x() - shift - range, point.x() - shift + range, width_[0], counts_[0], whole_x, xs);
     for (const std::int32_t cz : zs) {
-      for (const std::int32_t cx : xs) cells.push_back(flat_index(cx, cy, cz));
+      for (const std::int32_t cx : xs) {
+        const std::uint32_t cell = occupied_cell(key_of(cx, cy, cz));
+        if (cell != no_cell) cells.push_back(cell);
+      }
     }
   };
 

@@ -26,7 +26,7 @@ void NeighbourList::build(std::span<const Vec3> positions, std::span<const doubl
                                 ") must be at least twice the neighbour cutoff " + std::to_string(cutoff) +
                                 " (largest diameter + reach + skin) for the minimum-image convention");
   }
-  CellGrid grid(box.size(), cutoff);
+  CellGrid grid(box.size(), cutoff, n);
   for (std::size_t k = 0; k < n; ++k) grid.insert(static_cast<std::uint32_t>(k), positions[k]);
 
   pairs_.clear();
