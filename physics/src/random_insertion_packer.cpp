@@ -29,7 +29,7 @@ std::vector<Vec3> RandomInsertionPacker::pack(std::span<const double> diameters,
   if (2.0 * largest > box_size.minCoeff()) {
     throw PackingError("the box is smaller than two of the largest spheres");
   }
-  CellGrid grid(box_size, largest);
+  CellGrid grid(box_size, largest, n);
 
   std::vector<std::size_t> order(n);
   std::iota(order.begin(), order.end(), std::size_t{0});
