@@ -568,16 +568,34 @@ void Hdf5Output::restore_series_extents(const std::string& group, const std::vec
   const hid_t file = file_->file.get();
   std::map<std::string, std::uint64_t> wanted;
   for (const SeriesExtent& extent : extents) wanted.emplace(extent.dataset, extent.rows);
-  for (const SeriesExtent& present : list_series(file, path_, group)) {
+  const std::vector<SeriesExtent> present_series = list_series(file, path_, group);
+  // Everything is checked before anything is cut: a file that does not fit its checkpoint is left as it is.
+  std::size_t found = 0;
+  for (const SeriesExtent& present : present_series) {
+    const auto listed = wanted.find(present.dataset);
+    if (listed == wanted.end()) continue;
+    ++found;
+    if (listed->second > present.rows) {
+      throw std::runtime_error(path_ + ": " + present.dataset + " holds " + std::to_string(present.rows) +
+                               " rows, fewer than the " + std::to_string(listed->second) +
+                               " its checkpoint recorded (the file was damaged or changed); nothing was changed");
+    }
+  }
+  if (found != wanted.size()) {
+    for (const SeriesExtent& extent : extents) {
+      if (std::none_of(present_series.begin(), present_series.end(),
+                       [&](const SeriesExtent& present) { return present.dataset == extent.dataset; })) {
+        throw std::runtime_error(path_ + ": " + extent.dataset +
+                                 " is missing, but its checkpoint recorded it; nothing was changed");
+      }
+    }
+  }
+  for (const SeriesExtent& present : present_series) {
     const hdf5::Location where{path_, present.dataset};
     const auto listed = wanted.find(present.dataset);
     if (listed == wanted.end()) {
       where.check(H5Ldelete(file, present.dataset.c_str(), H5P_DEFAULT), "cannot remove a series begun after the checkpoint");
       continue;
-    }
-    if (listed->second > present.rows) {
-      throw std::runtime_error(where.describe() + ": holds " + std::to_string(present.rows) + " rows, fewer than the " +
-                               std::to_string(listed->second) + " its checkpoint recorded (the file was damaged or changed)");
     }
     const hdf5::DatasetHandle dataset(where.check(H5Dopen2(file, present.dataset.c_str(), H5P_DEFAULT), "cannot open"));
     const hdf5::DataspaceHandle space(where.check(H5Dget_space(dataset.get()), "cannot read the shape"));
@@ -585,10 +603,6 @@ void Hdf5Output::restore_series_extents(const std::string& group, const std::vec
     where.check(H5Sget_simple_extent_dims(space.get(), dims, nullptr), "cannot read the shape");
     dims[0] = listed->second;
     where.check(H5Dset_extent(dataset.get(), dims), "cannot cut the series back");
-    wanted.erase(listed);
-  }
-  if (!wanted.empty()) {
-    throw std::runtime_error(path_ + ": " + wanted.begin()->first + " is missing, but its checkpoint recorded it");
   }
 }
 

@@ -216,14 +216,14 @@ class SimulationRun::Checkpoints {
     run_.physics_->write_checkpoint(root.group("physics"));
     scheduler.write_checkpoint(root.group("scheduler"));
     // How long each series of the output was: a resumed run cuts them back to this.
-    std::string names;
+    std::vector<std::string> names;
     std::vector<std::int64_t> rows;
     for (const SeriesExtent& extent : output_.series_extents("/observers")) {
-      names += extent.dataset + "\n";
+      names.push_back(extent.dataset);
       rows.push_back(static_cast<std::int64_t>(extent.rows));
     }
     Sink& series = root.group("output_series");
-    series.write_text("datasets", names);
+    write_names(series, "datasets", names);
     series.write("rows", std::span<const std::int64_t>(rows), {rows.size()});
     file.commit();
     last_ = std::chrono::steady_clock::now();
@@ -247,15 +247,12 @@ class SimulationRun::Checkpoints {
 namespace {
 
 std::vector<SeriesExtent> recorded_series(const Hdf5Input& checkpoint) {
+  const StateReader series(checkpoint, "/output_series");
+  const std::vector<std::string> names = series.names("datasets");
+  const std::vector<std::int64_t> rows = series.integers("rows");
+  if (names.size() != rows.size()) throw std::runtime_error(checkpoint.path() + ": /output_series disagrees with itself");
   std::vector<SeriesExtent> extents;
-  std::istringstream names(checkpoint.read_text("/output_series/datasets"));
-  const std::vector<std::int64_t> rows = checkpoint.read_integers("/output_series/rows");
-  std::string name;
-  while (std::getline(names, name)) {
-    if (extents.size() == rows.size()) throw std::runtime_error(checkpoint.path() + ": /output_series disagrees with itself");
-    extents.push_back({name, static_cast<std::uint64_t>(rows[extents.size()])});
-  }
-  if (extents.size() != rows.size()) throw std::runtime_error(checkpoint.path() + ": /output_series disagrees with itself");
+  for (std::size_t k = 0; k < names.size(); ++k) extents.push_back({names[k], static_cast<std::uint64_t>(rows[k])});
   return extents;
 }
 

@@ -38,6 +38,19 @@ std::int64_t StateReader::integer(const std::string& name) const {
 
 std::string StateReader::text(const std::string& name) const { return input_->read_text(child(name)); }
 
+std::vector<std::string> StateReader::names(const std::string& name) const {
+  const std::string text = this->text(name);
+  std::vector<std::string> names;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    const std::size_t end = text.find('\n', start);
+    names.push_back(text.substr(start, end - start));
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return names;
+}
+
 StateReader StateReader::group(const std::string& name) const { return StateReader(*input_, child(name)); }
 
 std::vector<std::string> StateReader::groups() const { return input_->child_groups(group_); }
@@ -48,6 +61,15 @@ void write_value(Sink& sink, std::string_view name, double value) {
 
 void write_value(Sink& sink, std::string_view name, std::int64_t value) {
   sink.write(name, std::span<const std::int64_t>(&value, 1), {1});
+}
+
+void write_names(Sink& sink, std::string_view name, const std::vector<std::string>& names) {
+  std::string text;
+  for (const std::string& entry : names) {
+    if (entry.find('\n') != std::string::npos) throw std::invalid_argument("write_names: a name with a line break");
+    text += entry + "\n";
+  }
+  sink.write_text(name, text);
 }
 
 }  // namespace thicket

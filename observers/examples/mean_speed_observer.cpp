@@ -52,6 +52,12 @@ class MeanSpeedObserver final : public thicket::Observer {
     sink.set_attribute("mean_speed.stderr", speeds_.standard_error());
   }
 
+  // Checkpoints (docs/writing-an-observer.md, "Checkpoints"): the speeds so far are all this
+  // observer carries between observations, so a stopped run continues it exactly.
+  [[nodiscard]] bool resumable() const override { return true; }
+  void write_checkpoint(thicket::Sink& state) const override { speeds_.write_checkpoint(state, "speeds"); }
+  void read_checkpoint(const thicket::StateReader& state) override { speeds_.read_checkpoint(state, "speeds"); }
+
  private:
   double scale_;
   thicket::BlockedMean speeds_;

@@ -117,14 +117,13 @@ void ForceNetworkObserver::end_run(Sink& sink, Summary& summary, const std::stri
 void ForceNetworkObserver::write_checkpoint(Sink& state) const {
   write_value(state, "observed", observed_);
   write_value(state, "kept", archive_.kept());
-  std::string names;
+  std::vector<std::string> names;
   Sink& statistics = state.group("statistics");
-  std::size_t k = 0;
   for (const auto& [name, series] : statistics_) {
-    names += name + "\n";
-    series.write_checkpoint(statistics.group(std::to_string(k++)));
+    series.write_checkpoint(statistics.group(std::to_string(names.size())));
+    names.push_back(name);
   }
-  state.write_text("statistics_names", names);
+  write_names(state, "statistics_names", names);
 }
 
 void ForceNetworkObserver::read_checkpoint(const StateReader& state) {
@@ -132,14 +131,8 @@ void ForceNetworkObserver::read_checkpoint(const StateReader& state) {
   archive_.continue_after(state.integer("kept"));
   statistics_.clear();
   const StateReader statistics = state.group("statistics");
-  std::size_t start = 0;
-  const std::string names = state.text("statistics_names");
-  for (std::size_t k = 0; start < names.size(); ++k) {
-    const std::size_t end = names.find('\n', start);
-    statistics_[names.substr(start, end - start)].read_checkpoint(statistics.group(std::to_string(k)));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
+  const std::vector<std::string> names = state.names("statistics_names");
+  for (std::size_t k = 0; k < names.size(); ++k) statistics_[names[k]].read_checkpoint(statistics.group(std::to_string(k)));
 }
 
 }  // namespace thicket::observers

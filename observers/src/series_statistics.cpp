@@ -51,26 +51,6 @@ void SeriesStatistics::write(Sink& sink, Summary& summary, const std::string& pr
   }
 }
 
-namespace {
-// Names as one text dataset, one per line (the series' names are single words).
-std::string joined(const std::vector<std::string>& names) {
-  std::string text;
-  for (const std::string& name : names) text += name + "\n";
-  return text;
-}
-std::vector<std::string> split_lines(const std::string& text) {
-  std::vector<std::string> lines;
-  std::size_t start = 0;
-  while (start < text.size()) {
-    const std::size_t end = text.find('\n', start);
-    lines.push_back(text.substr(start, end - start));
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return lines;
-}
-}  // namespace
-
 void SeriesStatistics::write_checkpoint(Sink& state) const {
   std::vector<std::string> scalar_names;
   Sink& means = state.group("means");
@@ -78,31 +58,31 @@ void SeriesStatistics::write_checkpoint(Sink& state) const {
     scalar_names.push_back(name);
     accumulator.write_checkpoint(means, std::to_string(scalar_names.size() - 1));
   }
-  state.write_text("mean_names", joined(scalar_names));
+  write_names(state, "mean_names", scalar_names);
   std::vector<std::string> row_names;
   Sink& rows = state.group("rows");
   for (const auto& [name, series] : rows_) {
     Sink& row = rows.group(std::to_string(row_names.size()));
     row_names.push_back(name);
-    row.write_text("column_names", joined(series.column_names));
+    write_names(row, "column_names", series.column_names);
     for (std::size_t k = 0; k < series.columns.size(); ++k) series.columns[k].write_checkpoint(row, std::to_string(k));
     write_value(row, "width", static_cast<std::int64_t>(series.columns.size()));
   }
-  state.write_text("row_names", joined(row_names));
+  write_names(state, "row_names", row_names);
 }
 
 void SeriesStatistics::read_checkpoint(const StateReader& state) {
   means_.clear();
   rows_.clear();
-  const std::vector<std::string> scalar_names = split_lines(state.text("mean_names"));
+  const std::vector<std::string> scalar_names = state.names("mean_names");
   const StateReader means = state.group("means");
   for (std::size_t k = 0; k < scalar_names.size(); ++k) means_[scalar_names[k]].read_checkpoint(means, std::to_string(k));
-  const std::vector<std::string> row_names = split_lines(state.text("row_names"));
+  const std::vector<std::string> row_names = state.names("row_names");
   const StateReader rows = state.group("rows");
   for (std::size_t r = 0; r < row_names.size(); ++r) {
     const StateReader row = rows.group(std::to_string(r));
     RowSeries& series = rows_[row_names[r]];
-    series.column_names = split_lines(row.text("column_names"));
+    series.column_names = row.names("column_names");
     series.columns.resize(static_cast<std::size_t>(row.integer("width")));
     for (std::size_t k = 0; k < series.columns.size(); ++k) series.columns[k].read_checkpoint(row, std::to_string(k));
   }

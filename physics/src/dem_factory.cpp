@@ -1,13 +1,16 @@
 // Turns a validated scene into a DemModule.
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <numeric>
 #include <optional>
 #include <sstream>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "thicket/framework/config_error.hpp"
 #include "thicket/framework/simulation_error.hpp"
 #include "thicket/physics/compression_packer.hpp"
 #include "thicket/physics/contact_force.hpp"
@@ -132,16 +135,42 @@ InitialState restart_state(const Settings& particles, Facts& facts) {
   }
   if (state.seeds.empty()) particles.fail("from", "a /final/ state with particles", "none");
   if (!(state.box_size.minCoeff() > 0.0)) particles.fail("from", "a positive /final/box_size", "not positive");
+  if (!state.box_size.allFinite()) particles.fail("from", "a finite /final/box_size", "a non-finite one");
+  // A NaN offset would put every image at NaN: no pair would ever be found, and the run would
+  // report a contact stress of zero throughout instead of failing.
+  if (!std::isfinite(state.shear_offset)) {
+    particles.fail("from", "a finite Lees-Edwards offset (/final/ attribute shear_offset)", number_text(state.shear_offset));
+  }
+  std::set<std::uint64_t> ids;
   for (const ParticleSeed& seed : state.seeds) {
-    if (!(seed.diameter > 0.0) || !seed.position.allFinite() || !seed.velocity.allFinite()) {
-      particles.fail("from", "finite positions and velocities and positive diameters in /final/",
+    if (!(seed.diameter > 0.0) || !std::isfinite(seed.diameter) || !seed.position.allFinite() ||
+        !seed.velocity.allFinite() || !seed.angular_velocity.allFinite()) {
+      particles.fail("from", "finite positions, velocities, spins and diameters > 0 in /final/",
                      "bad values for particle " + std::to_string(seed.id));
+    }
+    if (!ids.insert(seed.id).second) {
+      particles.fail("from", "one entry per particle id in /final/id", "id " + std::to_string(seed.id) + " twice");
+    }
+  }
+  for (const TangentialSpring& spring : state.springs) {
+    for (const std::uint64_t id : {spring.id_i, spring.id_j}) {
+      if (ids.count(id) == 0) {
+        particles.fail("from", "springs in /final/contacts between particles of /final/id",
+                       "a spring naming particle " + std::to_string(id) + ", which /final/id does not hold");
+      }
     }
   }
   state.box_owner = &particles;
   state.box_key = "from";
   state.box_remedy = "a larger system to start from";
   facts.emplace_back("particles", std::to_string(state.seeds.size()) + " (from " + path + ")");
+  // The forces of the first step are evaluated anew from /final/'s full-step velocities, where
+  // the run that wrote it had its half-step ones: a new run, within O(dt) of the old one's
+  // continuation with velocity-dependent forces, not bitwise (`--resume` is exact).
+  facts.emplace_back("restart", "a new run from the /final/ state of " + path +
+                                    "; with drag, lubrication or a dashpot it differs from the old run's continuation "
+                                    "by O(dt) (forces re-evaluated from full-step velocities); thicket run --resume "
+                                    "continues a run exactly");
   return state;
 }
 

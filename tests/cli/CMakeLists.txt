@@ -33,7 +33,7 @@ endforeach()
 # Stopping, checkpoints, --resume and write failures (tests/cli/continuation_tests.py).
 foreach(case IN ITEMS a_resumed_run_is_bitwise_the_uninterrupted_one a_resumed_run_with_the_stiffness_rule_is_bitwise
                       each_stop_signal_ends_the_run_as_interrupted resume_refuses_what_it_cannot_continue
-                      a_full_disk_fails_the_run_and_never_crashes)
+                      a_full_disk_fails_the_run_and_never_crashes a_bad_restart_state_is_refused_at_particles_from)
   add_test(NAME cli.${case}
            COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/continuation_tests.py ${case}
                    --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}

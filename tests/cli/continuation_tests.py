@@ -289,4 +289,44 @@ def a_full_disk_fails_the_run_and_never_crashes(ctx):
     ctx.run("run", scene, "-o", ctx.path("tiny.h5"), "--quiet", "--set", "run.strain=0.05")
 
 
+def a_bad_restart_state_is_refused_at_particles_from(ctx):
+    """particles.from a /final/ state with a NaN Lees-Edwards offset (which would give a run with
+    no contact at all), a particle id given twice, or a spring naming an absent particle: each is
+    a located error at particles.from, before any output exists."""
+    scene = ctx.scene("s.yaml", FULL_SCENE.format(stiffness="1.0e4", threads=1, strain=0.1))
+    ctx.run("run", scene, "-o", ctx.path("good.h5"), "--quiet")
+    with h5py.File(ctx.path("good.h5"), "r") as f:
+        check(len(f["final/contacts/id_i"]) > 0, "the run left no springs to damage")
+
+    def damaged(name, damage):
+        import shutil
+        shutil.copy(ctx.path("good.h5"), ctx.path(name + ".h5"))
+        with h5py.File(ctx.path(name + ".h5"), "a") as f:
+            damage(f)
+        restart = FULL_SCENE.format(stiffness="1.0e4", threads=1, strain=0.1)
+        restart = restart.replace("particles: {count: 200, diameters: [1.0, 1.4]}", f"particles: {{from: {name}.h5}}")
+        restart = restart.replace("volume_fraction: 0.5\n", "")
+        result = ctx.run("validate", ctx.scene(name + ".yaml", restart), expect=1)
+        line = result.stderr.strip().splitlines()[-1]
+        check(line.startswith(ctx.path(name + ".yaml") + ":2:") and "particles.from: expected" in line, line)
+        return line
+
+    def nan_offset(f):
+        f["final"].attrs["shear_offset"] = float("nan")
+
+    def twice(f):
+        ids = f["final/id"][()]
+        ids[1] = ids[0]
+        f["final/id"][...] = ids
+
+    def absent(f):
+        id_i = f["final/contacts/id_i"][()]
+        id_i[0] = 10**9
+        f["final/contacts/id_i"][...] = id_i
+
+    check("Lees-Edwards offset" in damaged("nan_offset", nan_offset), "NaN offset")
+    check("twice" in damaged("twice", twice), "duplicate id")
+    check("1000000000" in damaged("absent", absent), "absent id")
+
+
 case_runner.main(globals(), Context)

@@ -286,6 +286,79 @@ TEST_F(Hdf5OutputTest, AFileTakesItsNameOnlyOnceItExistsAndLeavesNothingBeside) 
   EXPECT_EQ(std::distance(fs::directory_iterator(fs::path(path).parent_path()), fs::directory_iterator()), 1);
 }
 
+// A checkpoint is written beside its name: until commit() the previous one stays whole, and a
+// staged file given up (a write failed) leaves nothing behind.
+TEST_F(Hdf5OutputTest, AStagedFileTakesItsNameOnlyAtCommit) {
+  const std::string path = file("run.checkpoint.h5");
+  {
+    Hdf5Output first(path, Hdf5Output::Mode::staged);
+    first.root().set_attribute("step", std::int64_t{1});
+    first.commit();
+  }
+  {
+    Hdf5Output second(path, Hdf5Output::Mode::staged);
+    second.root().set_attribute("step", std::int64_t{2});
+    second.flush();
+    EXPECT_EQ(Hdf5Input(path).attribute_real("/", "step"), 1.0) << "the old checkpoint changed before the commit";
+  }  // destroyed without commit
+  EXPECT_EQ(Hdf5Input(path).attribute_real("/", "step"), 1.0);
+  EXPECT_EQ(std::distance(fs::directory_iterator(fs::path(path).parent_path()), fs::directory_iterator{}), 1)
+      << "a staged file given up was left beside its name";
+  {
+    Hdf5Output third(path, Hdf5Output::Mode::staged);
+    third.root().set_attribute("step", std::int64_t{3});
+    third.commit();
+  }
+  EXPECT_EQ(Hdf5Input(path).attribute_real("/", "step"), 3.0);
+}
+
+// A resumed run reopens its file, cuts each series back to the rows its checkpoint recorded and
+// drops the series begun after it, then appends where the checkpoint stood.
+TEST_F(Hdf5OutputTest, AResumedFileIsCutBackToItsCheckpointAndContinues) {
+  const std::string path = file("run.h5");
+  std::vector<SeriesExtent> at_checkpoint;
+  {
+    Hdf5Output output(path, Hdf5Output::Mode::create_new);
+    Sink& group = output.root().group("observers").group("a");
+    for (int k = 0; k < 3; ++k) group.append("x", k);
+    const double row[2] = {1.0, 2.0};
+    group.append_row("rows", row);
+    output.flush();
+    at_checkpoint = output.series_extents("/observers");
+    for (int k = 3; k < 5; ++k) group.append("x", k);
+    group.append_row("rows", row);
+    group.append("late", 7.0);
+    output.flush();
+  }
+  ASSERT_EQ(at_checkpoint.size(), 2u);
+  EXPECT_EQ(at_checkpoint[0].dataset, "/observers/a/rows");
+  EXPECT_EQ(at_checkpoint[0].rows, 1u);
+  EXPECT_EQ(at_checkpoint[1].dataset, "/observers/a/x");
+  EXPECT_EQ(at_checkpoint[1].rows, 3u);
+  {
+    Hdf5Output output(path, Hdf5Output::Mode::resume);
+    output.restore_series_extents("/observers", at_checkpoint);
+    output.root().group("observers").group("a").append("x", 30.0);
+    output.flush();
+  }
+  {
+    const Hdf5Input input(path);
+    EXPECT_EQ(input.read_reals("/observers/a/x"), (std::vector<double>{0.0, 1.0, 2.0, 30.0}));
+    std::vector<std::size_t> shape;
+    (void)input.read_reals("/observers/a/rows", &shape);
+    EXPECT_EQ(shape, (std::vector<std::size_t>{1, 2}));
+    EXPECT_FALSE(input.exists("/observers/a/late"));
+  }
+
+  // A series shorter than its checkpoint says (a damaged or foreign file) is refused, and the
+  // file is left as it was.
+  {
+    Hdf5Output output(path, Hdf5Output::Mode::resume);
+    EXPECT_THROW(output.restore_series_extents("/observers", {{"/observers/a/x", 10}}), std::runtime_error);
+  }
+  EXPECT_TRUE(Hdf5Input(path).exists("/observers/a/rows")) << "a refused resume changed the file";
+}
+
 TEST_F(Hdf5OutputTest, WritesTheFormatThatH5pyAndOldReadersExpect) {
   const std::string path = file("run.h5");
   {

@@ -27,6 +27,8 @@ class StateReader {
   [[nodiscard]] double real(const std::string& name) const;          // a dataset of one value
   [[nodiscard]] std::int64_t integer(const std::string& name) const;  // a dataset of one value
   [[nodiscard]] std::string text(const std::string& name) const;
+  // A list of names write_names wrote (one per line of a text dataset).
+  [[nodiscard]] std::vector<std::string> names(const std::string& name) const;
   [[nodiscard]] StateReader group(const std::string& name) const;
   // The names of the child groups, sorted.
   [[nodiscard]] std::vector<std::string> groups() const;
@@ -42,5 +44,7 @@ class StateReader {
 // write_vectors of vector_datasets.hpp).
 void write_value(Sink& sink, std::string_view name, double value);
 void write_value(Sink& sink, std::string_view name, std::int64_t value);
+// Names without line breaks (series, groups, dataset paths), as one text dataset.
+void write_names(Sink& sink, std::string_view name, const std::vector<std::string>& names);
 
 }  // namespace thicket
