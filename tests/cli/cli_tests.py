@@ -37,30 +37,9 @@ DEFAULT_OBSERVERS = """\
 """
 
 
-class Context:
-    def __init__(self, thicket, source, workdir):
-        self.thicket = thicket
-        self.source = source
-        self.workdir = workdir
-
-    def path(self, name):
-        return os.path.join(self.workdir, name)
-
-    def scene(self, name, text):
-        path = self.path(name)
-        with open(path, "w") as f:
-            f.write(text)
-        return path
-
+class Context(case_runner.CommandContext):
     def small_scene(self, name, seed=1, strain=0.2, observers=DEFAULT_OBSERVERS):
         return self.scene(name, SMALL_SCENE.format(seed=seed, strain=strain, observers=observers or "  []"))
-
-    def run(self, *args, expect=0):
-        result = subprocess.run([self.thicket, *args], cwd=self.workdir, capture_output=True, text=True, timeout=280)
-        if expect is not None and result.returncode != expect:
-            raise AssertionError(f"thicket {' '.join(args)} exited {result.returncode}, expected {expect}\n"
-                                 f"stdout:\n{result.stdout}\nstderr:\n{result.stderr}")
-        return result
 
 
 def check(condition, message):

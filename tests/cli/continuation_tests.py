@@ -47,28 +47,7 @@ RULE = "auto, auto_stiffness: {overlap: 1.0e-3, initial: 1.0e4, smallest: 1.0e3,
 UNTIMED = {"run.wall_seconds", "run.particle_steps_per_second"}
 
 
-class Context:
-    def __init__(self, thicket, source, workdir):
-        self.thicket = thicket
-        self.source = source
-        self.workdir = workdir
-
-    def path(self, name):
-        return os.path.join(self.workdir, name)
-
-    def scene(self, name, text):
-        with open(self.path(name), "w") as f:
-            f.write(text)
-        return self.path(name)
-
-    def run(self, *args, expect=0, **popen):
-        result = subprocess.run([self.thicket, *args], cwd=self.workdir, capture_output=True, text=True, timeout=280,
-                                **popen)
-        if expect is not None and result.returncode != expect:
-            raise AssertionError(f"thicket {' '.join(args)} exited {result.returncode}, expected {expect}\n"
-                                 f"stdout:\n{result.stdout}\nstderr:\n{result.stderr}")
-        return result
-
+class Context(case_runner.CommandContext):
     def start(self, *args):
         return subprocess.Popen([self.thicket, *args], cwd=self.workdir, stdout=subprocess.PIPE,
                                 stderr=subprocess.PIPE, text=True)
@@ -128,6 +107,16 @@ def wait_for(path, process, seconds=120):
             raise AssertionError(f"the run ended before {path} appeared: {process.communicate()}")
         check(time.time() < deadline, f"{path} did not appear in {seconds} s")
         time.sleep(0.02)
+
+
+def stop_after_a_second(ctx, *command):
+    """Starts `thicket *command` (a run with -o OUT), sends it SIGTERM a second after OUT appears,
+    and waits for it."""
+    process = ctx.start(*command)
+    wait_for(command[command.index("-o") + 1], process)
+    time.sleep(1.0)
+    process.send_signal(signal.SIGTERM)
+    process.communicate(timeout=60)
 
 
 def stopped_and_resumed(ctx, scene, name, stop, args=()):
@@ -224,11 +213,7 @@ def resume_refuses_what_it_cannot_continue(ctx):
     refused = ctx.run("run", scene, "-o", ctx.path("absent.h5"), "--quiet", "--resume", expect=1)
     check("no such file" in refused.stderr, refused.stderr)
 
-    process = ctx.start("run", scene, "-o", ctx.path("stopped.h5"), "--quiet", "--set", "run.strain=1000")
-    wait_for(ctx.path("stopped.h5"), process)
-    time.sleep(1.0)
-    process.send_signal(signal.SIGTERM)
-    process.communicate(timeout=60)
+    stop_after_a_second(ctx, "run", scene, "-o", ctx.path("stopped.h5"), "--quiet", "--set", "run.strain=1000")
     before = os.path.getmtime(ctx.path("stopped.h5"))
     refused = ctx.run("run", scene, "-o", ctx.path("stopped.h5"), "--quiet", "--resume", expect=1)
     check("another scene" in refused.stderr and "strain: 1000" in refused.stderr, refused.stderr)
@@ -242,11 +227,7 @@ def resume_refuses_what_it_cannot_continue(ctx):
     check("has no checkpoint" in refused.stderr, refused.stderr)
 
     # A run started afresh over a stopped one owns the name: the old checkpoint goes with the old file.
-    process = ctx.start("run", scene, "-o", ctx.path("again.h5"), "--quiet", "--set", "run.strain=1000")
-    wait_for(ctx.path("again.h5"), process)
-    time.sleep(1.0)
-    process.send_signal(signal.SIGTERM)
-    process.communicate(timeout=60)
+    stop_after_a_second(ctx, "run", scene, "-o", ctx.path("again.h5"), "--quiet", "--set", "run.strain=1000")
     check(os.path.exists(ctx.path("again.checkpoint.h5")), "no checkpoint")
     ctx.run("run", scene, "-o", ctx.path("again.h5"), "--quiet", "--overwrite")
     check(not os.path.exists(ctx.path("again.checkpoint.h5")), "the old run's checkpoint survived a fresh run")
