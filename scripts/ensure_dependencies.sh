@@ -9,6 +9,11 @@ packages=(
   libeigen3-dev libhdf5-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
   python3-numpy python3-h5py python3-matplotlib python3-scipy python3-yaml python3-networkx
   openmpi-bin
+  # The fuzz preset (fuzz/, docs/fuzzing.md): clang with libFuzzer and the sanitizer runtimes
+  # (libclang_rt.fuzzer, .asan, .ubsan); llvm-14 for llvm-symbolizer, which puts file:line
+  # into the sanitizers' reports (of the gcc asan preset too). clang links against gcc's
+  # libstdc++, which clang-14 depends on, and the same -dev packages as above.
+  clang-14 libclang-rt-14-dev llvm-14
 )
 
 missing=()

@@ -1,0 +1,3 @@
+points:
+- {status: complete}
+- {status: complete, name: [a], summary: {x: 1}}
