@@ -1,5 +1,6 @@
 #include "thicket/observers/contact_archive.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "thicket/framework/vector_datasets.hpp"
@@ -78,14 +79,24 @@ ArchivedSnapshot ArchivedSnapshot::read(const Hdf5Input& file, const std::string
   for (std::int64_t id : file.read_integers(group + "/grains/id")) s.ids_.push_back(static_cast<std::uint64_t>(id));
   s.radii_ = file.read_reals(group + "/grains/radius");
   for (std::int64_t sp : file.read_integers(group + "/grains/species")) s.species_.push_back(static_cast<std::uint8_t>(sp));
+  // The contacts index the grains' radii (the overlap below) and species (the analyses).
+  if (s.radii_.size() != s.ids_.size() || s.species_.size() != s.ids_.size()) {
+    throw std::runtime_error(group + "/grains: id, radius and species differ in length");
+  }
   const std::string at = group + "/snapshot_" + std::to_string(index);
   s.clock_.strain = file.attribute_real(at, "strain");
-  s.clock_.step = static_cast<std::int64_t>(file.attribute_real(at, "step"));
+  // Stored as a real; a step that is not a whole int64 is a damaged file, not a number to cast.
+  const double step = file.attribute_real(at, "step");
+  if (!(std::trunc(step) == step && step >= 0.0 && step < 9223372036854775808.0)) {
+    throw std::runtime_error(at + ": attribute step " + std::to_string(step) + " is not a step count");
+  }
+  s.clock_.step = static_cast<std::int64_t>(step);
   s.clock_.time = file.attribute_real(at, "time");
   s.box_.shear_offset = file.attribute_real(at, "shear_offset");
   s.box_.shear_rate = file.attribute_real(at, "shear_rate");
   const std::vector<double> box = file.read_reals(at + "/box_size");
-  s.box_.size = Vec3(box.at(0), box.at(1), box.at(2));
+  if (box.size() != 3) throw std::runtime_error(at + "/box_size does not hold 3 values");
+  s.box_.size = Vec3(box[0], box[1], box[2]);
   s.positions_ = file.read_vectors(at + "/position");
   if (s.positions_.size() != s.ids_.size()) throw std::runtime_error(at + ": position and grains differ in length");
 

@@ -95,7 +95,9 @@ FinalState read_final_state(const std::string& path) {
   state.box_size = Vec3(size[0], size[1], size[2]);
   // Written as an attribute; a 1-element dataset is accepted too.
   if (input.exists("/final/shear_offset")) {
-    state.shear_offset = input.read_reals("/final/shear_offset").at(0);
+    const std::vector<double> offset = input.read_reals("/final/shear_offset");
+    if (offset.size() != 1) throw std::runtime_error(path + ": /final/shear_offset does not hold 1 value");
+    state.shear_offset = offset[0];
   } else {
     state.shear_offset = input.attribute_real("/final", "shear_offset");
   }

@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace thicket::observers {
 namespace {
@@ -63,6 +66,59 @@ TEST(ContactArchive, StoredSnapshotsReadBackExactly) {
   EXPECT_THROW((void)ArchivedSnapshot::read(input, "/net", 2), std::runtime_error);
   EXPECT_THROW((void)ArchivedSnapshot::read(input, "/nothing", -1), std::runtime_error);
   std::filesystem::remove(path);
+}
+
+
+// A damaged or hand-made file is refused with a message (found by fuzz/fuzz_readers; the
+// inputs are fuzz/corpus/readers/crash-*.h5): grains whose radius list is shorter than the ids
+// (the overlap read past it), a step that no int64 holds (the cast was undefined), a box that
+// does not hold 3 values (an out_of_range with no message for the user).
+struct DamagedSnapshot {
+  std::vector<double> radius{0.5, 0.5};
+  double step = 10.0;
+  std::vector<double> box{4.0, 4.0, 4.0};
+};
+
+std::string write_damaged_snapshot(const std::string& name, const DamagedSnapshot& damage) {
+  const auto path = (std::filesystem::temp_directory_path() / name).string();
+  std::filesystem::remove(path);
+  Hdf5Output output(path, Hdf5Output::Mode::create_new);
+  Sink& group = output.root().group("net");
+  Sink& grains = group.group("grains");
+  grains.write("id", std::vector<std::int64_t>{0, 1}, {2});
+  grains.write("radius", damage.radius, {damage.radius.size()});
+  grains.write("species", std::vector<std::int64_t>{0, 0}, {2});
+  Sink& at = group.group("snapshot_0");
+  for (const char* key : {"strain", "time", "shear_offset", "shear_rate"}) at.set_attribute(key, 0.5);
+  at.set_attribute("step", damage.step);
+  at.write("box_size", damage.box, {damage.box.size()});
+  at.write("position", std::vector<double>{0.5, 0.5, 0.5, 1.4, 0.5, 0.5}, {2, 3});
+  for (const char* key : {"i", "state"}) at.write(key, std::vector<std::int64_t>{0}, {1});
+  at.write("j", std::vector<std::int64_t>{1}, {1});
+  for (const char* key : {"normal_contact", "normal_lubrication"}) at.write(key, std::vector<double>{1.0}, {1});
+  for (const char* key : {"tangential", "branch"}) at.write(key, std::vector<double>{0.9, 0.0, 0.0}, {1, 3});
+  at.write("image", std::vector<std::int64_t>{0, 0, 0}, {1, 3});
+  return path;
+}
+
+std::string refusal(const std::string& path) {
+  try {
+    (void)ArchivedSnapshot::read(Hdf5Input(path), "/net", -1);
+  } catch (const std::runtime_error& error) {
+    return error.what();
+  }
+  return "(read)";
+}
+
+TEST(ContactArchive, DamagedSnapshotsAreRefusedWithAMessage) {
+  EXPECT_EQ(refusal(write_damaged_snapshot("thicket_archive_valid.h5", {})), "(read)");
+  EXPECT_NE(refusal(write_damaged_snapshot("thicket_archive_radius.h5", {.radius = {0.5}})).find(
+                "id, radius and species differ in length"),
+            std::string::npos);
+  EXPECT_NE(refusal(write_damaged_snapshot("thicket_archive_step.h5", {.step = 1e300})).find("is not a step count"),
+            std::string::npos);
+  EXPECT_NE(refusal(write_damaged_snapshot("thicket_archive_box.h5", {.box = {}})).find("does not hold 3 values"),
+            std::string::npos);
 }
 
 }  // namespace
