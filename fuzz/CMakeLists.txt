@@ -12,11 +12,11 @@ set(THICKET_FUZZ_LONG_SECONDS 600 CACHE STRING "Seconds of fuzzing per target un
 # there is one), with two tests:
 #   fuzz.<name>       (label fuzz): every seed, then THICKET_FUZZ_SHORT_SECONDS of mutations;
 #   fuzz.<name>.long  (label fuzz-long): THICKET_FUZZ_LONG_SECONDS, both jobs of the machine.
-# A test fails on any crash, abort, sanitizer report, leak, input slower than 10 s, single
+# A test fails on any crash, abort, sanitizer report, leak, input slower than TIMEOUT s, single
 # allocation beyond MALLOC_LIMIT_MB or memory use beyond that + 1 GB. The inputs it finds go to fuzz/work/<name>/ in the build tree (the
 # committed corpus is read, never written); a failing input is fuzz/artifacts/<name>/crash-*.
 function(thicket_add_fuzzer name)
-  cmake_parse_arguments(arg "" "MAX_LEN;MALLOC_LIMIT_MB" "LIBRARIES" ${ARGN})
+  cmake_parse_arguments(arg "" "MAX_LEN;MALLOC_LIMIT_MB;TIMEOUT" "LIBRARIES" ${ARGN})
   set(target fuzz_${name})
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE ${arg_LIBRARIES} thicket_warnings)
@@ -29,7 +29,7 @@ function(thicket_add_fuzzer name)
     set(dictionary -dict=${CMAKE_CURRENT_SOURCE_DIR}/${name}.dict)
   endif()
   math(EXPR rss_limit "${arg_MALLOC_LIMIT_MB} + 1024")
-  set(common -max_len=${arg_MAX_LEN} -timeout=10 -malloc_limit_mb=${arg_MALLOC_LIMIT_MB} -rss_limit_mb=${rss_limit}
+  set(common -max_len=${arg_MAX_LEN} -timeout=${arg_TIMEOUT} -malloc_limit_mb=${arg_MALLOC_LIMIT_MB} -rss_limit_mb=${rss_limit}
              -print_final_stats=1 ${dictionary}
              -artifact_prefix=${artifacts}/ ${work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   # allocator_may_return_null: a malloc that cannot be served returns NULL, as it does outside
@@ -49,8 +49,10 @@ function(thicket_add_fuzzer name)
                        TIMEOUT ${long_timeout})
 endfunction()
 
-thicket_add_fuzzer(scene_loader MAX_LEN 16384 MALLOC_LIMIT_MB 1024 LIBRARIES thicket::app)
-# libhdf5 1.10 allocates for a variable-length string what the file says it holds, before it
-# reads it: up to 4 GiB (a 32-bit length) for a damaged one, which thicket cannot check first
-# (docs/fuzzing.md). The readers' limit is above that; thicket's own allocations stay far below.
-thicket_add_fuzzer(readers MAX_LEN 65536 MALLOC_LIMIT_MB 4608 LIBRARIES thicket::app thicket::analysis)
+thicket_add_fuzzer(scene_loader MAX_LEN 16384 MALLOC_LIMIT_MB 1024 TIMEOUT 10 LIBRARIES thicket::app)
+# libhdf5 1.10 allocates and fills for a variable-length string what the file says it holds,
+# before it reads it: up to 4 GiB (a 32-bit length), and tens of seconds under the sanitizer,
+# for a damaged one. thicket checks that length against the file's size for a text dataset
+# (Hdf5Input::read_text), but cannot for an attribute (docs/fuzzing.md), so the readers' limits
+# are above that; thicket's own allocations stay far below.
+thicket_add_fuzzer(readers MAX_LEN 65536 MALLOC_LIMIT_MB 4608 TIMEOUT 60 LIBRARIES thicket::app thicket::analysis)

@@ -1,5 +1,9 @@
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <system_error>
 
@@ -23,9 +27,14 @@ std::vector<std::string> path_components(const std::string& path) {
   return components;
 }
 
-std::size_t element_count(const std::vector<std::size_t>& shape) {
+// The number of elements of `shape`; a damaged shape whose product overflows (and would
+// size a buffer smaller than the dataspace HDF5 reads into it) is refused.
+std::size_t element_count(const std::vector<std::size_t>& shape, const hdf5::Location& where) {
   std::size_t count = 1;
   for (const std::size_t extent : shape) {
+    if (extent != 0 && count > std::numeric_limits<std::size_t>::max() / extent) {
+      throw std::runtime_error(where.describe() + ": has a shape of more elements than memory can address");
+    }
     count *= extent;
   }
   return count;
@@ -56,7 +65,7 @@ std::string read_string(hid_t stored_type, hid_t space, const hdf5::Location& wh
   if (H5Tget_class(stored_type) != H5T_STRING) {
     throw std::runtime_error(where.describe() + ": is not text");
   }
-  if (element_count(dataspace_shape(space, where)) != 1) {
+  if (element_count(dataspace_shape(space, where), where) != 1) {
     throw std::runtime_error(where.describe() + ": holds more than one string");
   }
   const hdf5::DatatypeHandle memory_type(where.check(H5Tcopy(H5T_C_S1), "cannot make a string type"));
@@ -157,7 +166,7 @@ std::vector<std::size_t> read_numbers(hid_t dataset, hid_t memory_type, const hd
   }
   const hdf5::DataspaceHandle space(where.check(H5Dget_space(dataset), "cannot read the shape"));
   std::vector<std::size_t> shape = dataspace_shape(space.get(), where);
-  values.resize(element_count(shape));
+  values.resize(element_count(shape, where));
   if (!values.empty()) {
     where.check(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
                 "cannot read");
@@ -228,11 +237,39 @@ std::vector<Vec3> Hdf5Input::read_vectors(const std::string& dataset) const {
   return vectors;
 }
 
+namespace {
+
+// libhdf5 allocates (and fills) what a variable-length string's stored length says before it
+// reads the string: up to 4 GiB, and seconds, for a damaged file (found by fuzz/fuzz_readers).
+// In a contiguous dataset that length is the first 4 bytes, little-endian, of the raw data
+// (HDF5 file format, "Variable-length data"), so it is checked against the file's size first.
+void check_stored_text_length(hid_t dataset, hid_t type, const std::string& path, const hdf5::Location& where) {
+  if (H5Tget_class(type) != H5T_STRING || H5Tis_variable_str(type) <= 0) return;
+  const haddr_t offset = H5Dget_offset(dataset);
+  if (offset == HADDR_UNDEF) return;
+  std::ifstream file(path, std::ios::binary);
+  std::array<unsigned char, 4> bytes{};
+  file.seekg(static_cast<std::streamoff>(offset));
+  file.read(reinterpret_cast<char*>(bytes.data()), bytes.size());
+  std::error_code error;
+  const std::uintmax_t file_size = std::filesystem::file_size(path, error);
+  if (!file || error) return;  // libhdf5 reports what it cannot read
+  const std::uint32_t length = bytes[0] | (std::uint32_t{bytes[1]} << 8) | (std::uint32_t{bytes[2]} << 16) |
+                               (std::uint32_t{bytes[3]} << 24);
+  if (length > file_size) {
+    throw std::runtime_error(where.describe() + ": a text of " + std::to_string(length) + " bytes in a file of " +
+                             std::to_string(file_size) + " (the file is damaged)");
+  }
+}
+
+}  // namespace
+
 std::string Hdf5Input::read_text(const std::string& dataset) const {
   hdf5::QuietErrors quiet;
   const hdf5::Location where{path_, dataset};
   const hdf5::DatasetHandle handle = open_dataset(*this, file_->file.get(), where);
   const hdf5::DatatypeHandle type(where.check(H5Dget_type(handle.get()), "cannot read the type"));
+  check_stored_text_length(handle.get(), type.get(), path_, where);
   const hdf5::DataspaceHandle space(where.check(H5Dget_space(handle.get()), "cannot read the shape"));
   return read_string(type.get(), space.get(), where, [&](hid_t memory_type, void* buffer) {
     return H5Dread(handle.get(), memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer);
@@ -277,7 +314,7 @@ double Hdf5Input::attribute_real(const std::string& object_path, const std::stri
   if (!is_number(type.get())) {
     throw std::runtime_error(where.describe() + ": is not a number");
   }
-  if (element_count(dataspace_shape(space.get(), where)) != 1) {
+  if (element_count(dataspace_shape(space.get(), where), where) != 1) {
     throw std::runtime_error(where.describe() + ": holds more than one number");
   }
   double value = 0.0;
