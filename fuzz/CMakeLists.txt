@@ -37,7 +37,7 @@ function(thicket_add_fuzzer name)
   # 40 GB) and reports the failure as an error, which thicket turns into a message; an
   # operator new that fails (thicket's own code) is still reported as out of memory.
   set(environment "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}/tmp"
-                  "ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1"
+                  "ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/asan.supp"
                   "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
                   "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   add_test(NAME fuzz.${name} COMMAND ${target} -max_total_time=${THICKET_FUZZ_SHORT_SECONDS} ${common})
@@ -55,4 +55,4 @@ thicket_add_fuzzer(scene_loader MAX_LEN 16384 MALLOC_LIMIT_MB 1024 TIMEOUT 10 LI
 # for a damaged one. thicket checks that length against the file's size for a text dataset
 # (Hdf5Input::read_text), but cannot for an attribute (docs/fuzzing.md), so the readers' limits
 # are above that; thicket's own allocations stay far below.
-thicket_add_fuzzer(readers MAX_LEN 65536 MALLOC_LIMIT_MB 4608 TIMEOUT 60 LIBRARIES thicket::app thicket::analysis)
+thicket_add_fuzzer(readers MAX_LEN 65536 MALLOC_LIMIT_MB 4608 TIMEOUT 60 LIBRARIES thicket::app thicket::analysis HDF5::HDF5)

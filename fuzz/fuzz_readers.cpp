@@ -1,8 +1,11 @@
 // libFuzzer target: the readers of files a user hands to thicket, on any bytes.
 //
 // Every input is given to each reader whose format it could be:
-//   - HDF5 (bytes carrying the HDF5 signature at offset 0, 512, 1024, ...): written to a
-//     scratch file and read through Hdf5Input as the commands read a run's output: the
+//   - HDF5, in two forms: bytes carrying the HDF5 signature at offset 0, 512, 1024, ... (a
+//     damaged file: written to a scratch file as they are), or a text starting with the line
+//     `#--hdf5` that lists the file's objects (fuzz/hdf5_spec.hpp: written with libhdf5 into a
+//     well-formed file, so that what the file holds varies rather than its bytes). Either is
+//     read through Hdf5Input as the commands read a run's output: the
 //     attributes and /scene that sweep's point_status reads, read_final_state (a restart from
 //     particles.from, physics/src/final_state.cpp), and the last force_network snapshot with
 //     the analyses `thicket graph --stats` prints (observers/src/contact_archive.cpp);
@@ -23,6 +26,7 @@
 #include <string_view>
 
 #include "fuzz_input.hpp"
+#include "hdf5_spec.hpp"
 #include "thicket/analysis/csv_table.hpp"
 #include "thicket/app/sweep_table.hpp"
 #include "thicket/framework/hdf5_output.hpp"
@@ -37,6 +41,7 @@ constexpr std::size_t max_input_bytes = 64 * 1024;
 constexpr std::size_t max_columns_read = 16;
 constexpr std::string_view hdf5_signature("\x89HDF\r\n\x1a\n", 8);
 constexpr std::string_view summary_marker = "\n#--summary\n";
+constexpr std::string_view hdf5_spec_marker = "#--hdf5\n";
 constexpr std::string_view fixed_summary =
     "run:\n  status: complete\n  steps: 100\n  wall_seconds: 0.5\n"
     "rheology:\n  eta_s: {mean: 2.5, stderr: 0.1, samples: 10}\n  stress_contact: {xy: {mean: 1.0, stderr: 0.1}}\n";
@@ -109,6 +114,13 @@ void read_as_sweep_index(std::string_view text) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size > max_input_bytes) return -1;  // not added to the corpus
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
+  if (bytes.starts_with(hdf5_spec_marker)) {
+    const std::string path = (scratch().path() / "spec.h5").string();
+    if (thicket::fuzz::Hdf5Spec::write(std::string(bytes.substr(hdf5_spec_marker.size())), path)) {
+      read_as_run_output(path);
+    }
+    return 0;
+  }
   if (has_hdf5_signature(bytes)) {
     read_as_run_output(scratch().write("input.h5", data, size));
     return 0;

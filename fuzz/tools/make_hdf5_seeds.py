@@ -79,3 +79,41 @@ with h5py.File(out / "run-output-odd.h5", "w") as f:
     final.create_group("contacts")["id_i"] = np.array([0.5])
 for path in sorted(out.glob("run-output*.h5")):
     print(path, path.stat().st_size)
+
+
+# The same layout as a structured input (fuzz/hdf5_spec.hpp), and variants of it.
+def spec_of(path):
+    lines = ["#--hdf5"]
+
+    def attributes(name, obj):
+        for key, value in obj.attrs.items():
+            if isinstance(value, (bytes, str)):
+                lines.append(f"s {name} {key} {value.decode() if isinstance(value, bytes) else value}")
+            else:
+                lines.append(f"a {name} {key} {'i' if np.issubdtype(np.asarray(value).dtype, np.integer) else 'f'} {value}")
+
+    def visit(name, obj):
+        full = "/" + name
+        if isinstance(obj, h5py.Dataset):
+            if obj.dtype.kind in "OSU":
+                lines.append(f"t {full} " + obj[()].decode().replace("\n", "\\n"))
+            else:
+                shape = "x".join(str(d) for d in obj.shape) or "-"
+                values = " ".join(repr(float(v)) for v in np.asarray(obj[()]).ravel())
+                lines.append(f"d {full} {'i' if obj.dtype.kind == 'i' else 'f'} {shape} {values}")
+        attributes(full, obj)
+
+    with h5py.File(path, "r") as f:
+        attributes("/", f)
+        f.visititems(visit)
+    return "\n".join(lines) + "\n"
+
+
+spec = spec_of(out / "run-output.h5")
+(out / "spec-run-output.txt").write_text(spec)
+(out / "spec-final-only.txt").write_text("\n".join(l for l in spec.splitlines() if "/observers" not in l) + "\n")
+(out / "spec-odd-shapes.txt").write_text(
+    "#--hdf5\nd /final/id i 3 0 1 2\nd /final/position f 3x2 1 2\nd /final/diameter i 3 1\n"
+    "d /final/box_size f 1x3 4\nd /final/velocity f 3x3x1\nd /final/shear_offset f -\n"
+    "d /final/contacts/id_i f 1 0.5\nd /final/contacts/id_j i 1 -1\nd /final/contacts/stretch f 1x3\n"
+    "d /observers/force_network/grains/id i 2\nd /observers/force_network/snapshot_0/image i 0\n")
