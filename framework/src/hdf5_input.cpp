@@ -166,7 +166,18 @@ std::vector<std::size_t> read_numbers(hid_t dataset, hid_t memory_type, const hd
   }
   const hdf5::DataspaceHandle space(where.check(H5Dget_space(dataset), "cannot read the shape"));
   std::vector<std::size_t> shape = dataspace_shape(space.get(), where);
-  values.resize(element_count(shape, where));
+  const std::size_t count = element_count(shape, where);
+  // A damaged shape (found by fuzz/fuzz_readers: 7.9e18 diameters in 32 bytes) would size the
+  // buffer before libhdf5 notices; the data must fit the storage the file holds for it, allowing
+  // for deflate (at most ~1032:1) and 1 MiB of fill values.
+  const double stored_bytes = static_cast<double>(H5Dget_storage_size(dataset));
+  const double needed_bytes = static_cast<double>(count) * static_cast<double>(H5Tget_size(type.get()));
+  if (needed_bytes > 1032.0 * stored_bytes + 1048576.0) {
+    throw std::runtime_error(where.describe() + ": a shape of " + std::to_string(count) + " values in " +
+                             std::to_string(static_cast<std::uint64_t>(stored_bytes)) +
+                             " bytes of storage (the file is damaged)");
+  }
+  values.resize(count);
   if (!values.empty()) {
     where.check(H5Dread(dataset, memory_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
                 "cannot read");

@@ -49,3 +49,23 @@ TEST(Hdf5InputDamaged, ATextLongerThanTheFileIsRefused) {
 
 }  // namespace
 }  // namespace thicket
+
+namespace thicket {
+namespace {
+
+// A dataspace that claims far more values than the file stores for the dataset is refused
+// before a buffer is sized for it (found by fuzz/fuzz_readers: 7.9e18 diameters in 32 bytes,
+// a std::length_error; the input is fuzz/corpus/readers/crash-diameter-shape-7.9e18.h5).
+TEST(Hdf5InputDamaged, AShapeBeyondTheStoredDataIsRefused) {
+  const std::string input = std::string(THICKET_SOURCE_DIR) + "/fuzz/corpus/readers/crash-diameter-shape-7.9e18.h5";
+  try {
+    (void)Hdf5Input(input).read_reals("/final/diameter");
+    FAIL() << "the damaged shape was read";
+  } catch (const std::runtime_error& error) {
+    EXPECT_NE(std::string(error.what()).find("bytes of storage (the file is damaged)"), std::string::npos)
+        << error.what();
+  }
+}
+
+}  // namespace
+}  // namespace thicket
