@@ -6,7 +6,7 @@
 //     `#--hdf5` that lists the file's objects (fuzz/hdf5_spec.hpp: written with libhdf5 into a
 //     well-formed file, so that what the file holds varies rather than its bytes). Either is
 //     read through Hdf5Input as the commands read a run's output: the
-//     attributes and /scene that sweep's point_status reads, read_final_state (a restart from
+//     status attribute and /scene that sweep's point_status reads (structured inputs only), read_final_state (a restart from
 //     particles.from, physics/src/final_state.cpp), and the last force_network snapshot with
 //     the analyses `thicket graph --stats` prints (observers/src/contact_archive.cpp);
 //   - CSV: analysis::CsvTable::parse, then every column (up to 16) as numbers and as positive
@@ -61,15 +61,21 @@ bool has_hdf5_signature(std::string_view bytes) {
 
 const std::uint8_t* bytes_of(std::string_view text) { return reinterpret_cast<const std::uint8_t*>(text.data()); }
 
-void read_as_run_output(const std::string& path) {
-  thicket::fuzz::expect_refusal_at_most([&] {
-    const thicket::Hdf5Input input(path);
-    (void)input.attribute_text("/", "status");
-  });
-  thicket::fuzz::expect_refusal_at_most([&] {
-    const thicket::Hdf5Input input(path);
-    (void)input.read_text("scene");
-  });
+// `damaged_bytes`: the file is the input's bytes. Its variable-length texts (the status
+// attribute, /scene) are then not read: on a damaged length or global heap libhdf5 allocates
+// and fills up to 4 GiB, or loops in its heap cache for minutes, before thicket could check
+// (docs/fuzzing.md); the structured inputs read them.
+void read_as_run_output(const std::string& path, bool damaged_bytes) {
+  if (!damaged_bytes) {
+    thicket::fuzz::expect_refusal_at_most([&] {
+      const thicket::Hdf5Input input(path);
+      (void)input.attribute_text("/", "status");
+    });
+    thicket::fuzz::expect_refusal_at_most([&] {
+      const thicket::Hdf5Input input(path);
+      (void)input.read_text("scene");
+    });
+  }
   thicket::fuzz::expect_refusal_at_most([&] { (void)thicket::physics::read_final_state(path); });
   thicket::fuzz::expect_refusal_at_most([&] {
     const thicket::Hdf5Input input(path);
@@ -117,12 +123,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (bytes.starts_with(hdf5_spec_marker)) {
     const std::string path = (scratch().path() / "spec.h5").string();
     if (thicket::fuzz::Hdf5Spec::write(std::string(bytes.substr(hdf5_spec_marker.size())), path)) {
-      read_as_run_output(path);
+      read_as_run_output(path, false);
     }
     return 0;
   }
   if (has_hdf5_signature(bytes)) {
-    read_as_run_output(scratch().write("input.h5", data, size));
+    read_as_run_output(scratch().write("input.h5", data, size), true);
     return 0;
   }
   read_as_csv(bytes);
