@@ -4,8 +4,8 @@
 #   release  the release preset (warnings as errors), ctest -LE validation: every default test;
 #   asan     the asan preset (gcc, AddressSanitizer + UndefinedBehaviorSanitizer, leaks on), the
 #            unit tests of every library (labels framework physics graphs analysis observers
-#            app; the command-line runs are left to the release suite: under the sanitizers
-#            they alone would take longer than all the rest together);
+#            app: 3 min; the cli and stability runs, 14 min under the sanitizers, are left to
+#            the release suite);
 #   fuzz     the fuzz preset (clang-14 + libFuzzer, fuzz/): each fuzz target over its seed
 #            corpus, then THICKET_FUZZ_SHORT_SECONDS (default 20) s of mutations.
 # docs/fuzzing.md says more. Choose suites with THICKET_TEST_SUITES, e.g.
