@@ -11,7 +11,7 @@
 //     the analyses `thicket graph --stats` prints (observers/src/contact_archive.cpp);
 //   - CSV: analysis::CsvTable::parse, then every column (up to 16) as numbers and as positive
 //     numbers, as the fits read it (`thicket fit KIND DATA.csv`);
-//   - a sweep index.yaml: app::sweep_table_csv, then its table through CsvTable::parse, as
+//   - a sweep index.yaml: app::sweep_table, then every column of that table, as
 //     `thicket fit KIND SWEEP/index.yaml` reads it. The text after a line `#--summary` (if
 //     any) is the point summary `point-0000.summary.yaml` beside the index; without one, a
 //     fixed valid summary is there.
@@ -109,10 +109,7 @@ void read_as_sweep_index(std::string_view text) {
   }
   (void)scratch().write("point-0000.summary.yaml", bytes_of(summary), summary.size());
   const std::string path = scratch().write("index.yaml", bytes_of(index), index.size());
-  thicket::fuzz::expect_refusal_at_most([&] {
-    std::istringstream rows(thicket::app::sweep_table_csv(path));
-    read_as_table(thicket::analysis::CsvTable::parse(rows, path));
-  });
+  thicket::fuzz::expect_refusal_at_most([&] { read_as_table(thicket::app::sweep_table(path)); });
 }
 
 }  // namespace
