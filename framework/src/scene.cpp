@@ -11,6 +11,9 @@
 #include <utility>
 #include <variant>
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include "parameter_declaration.hpp"
 #include "schema_text.hpp"
 #include "thicket/framework/registry.hpp"
@@ -69,6 +72,59 @@ std::string enclosing_top_level_key(const std::string& text, int error_line, int
   return found;
 }
 
+// Where each document of a YAML text starts, and whether it is empty. yaml-cpp 0.7's LoadAll
+// never returns on a ',' outside a flow collection (it yields empty documents
+// without end: `thicket validate` on a file holding "," hung; found by fuzz/fuzz_scene_loader),
+// so the documents are walked with a Parser, which stops where a document makes no progress.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  struct Document {
+    YAML::Mark start;
+    bool empty = true;
+  };
+
+  static std::vector<Document> of(const std::string& text) {
+    std::istringstream stream(text);
+    YAML::Parser parser(stream);
+    DocumentStarts starts;
+    while (parser.HandleNextDocument(starts)) {
+      const std::vector<Document>& found = starts.documents_;
+      const bool stuck = found.size() > 1 && found.back().empty && found.back().start.pos == found[found.size() - 2].start.pos;
+      if (stuck || found.size() > text.size() + 1) break;
+    }
+    return starts.documents_;
+  }
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    documents_.push_back({mark, true});
+    first_ = true;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { first(mark, true); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { first(mark, false); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override {
+    first(mark, false);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    first(mark, false);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    first(mark, false);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void first(const YAML::Mark& mark, bool empty) {
+    if (!first_) return;
+    documents_.back() = {mark, empty};
+    first_ = false;
+  }
+
+  std::vector<Document> documents_;
+  bool first_ = false;
+};
+
 YAML::Node read_scene_document(const std::string& file) {
   const SourceLocation whole_file{file, 0, 0};
   std::error_code status;
@@ -79,24 +135,26 @@ YAML::Node read_scene_document(const std::string& file) {
   text << in.rdbuf();
   if (!in) throw ConfigError(whole_file, "", "a readable scene file", "a file that cannot be read");
 
-  std::vector<YAML::Node> documents;
+  std::vector<DocumentStarts::Document> documents;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text.str());
+    documents = DocumentStarts::of(text.str());
+    root = YAML::Load(text.str());  // the first document
+    // A scene is one document: keys in a second one (after `---`) would be ignored without a word.
+    // An empty document after it (a trailing `---`) holds nothing to ignore.
+    for (std::size_t k = 1; k < documents.size(); ++k) {
+      if (documents[k].empty) continue;
+      const YAML::Mark start = documents[k].start;
+      const YAML::Node document = YAML::Load(text.str().substr(static_cast<std::size_t>(start.pos)));
+      throw ConfigError({file, start.line + 1, start.column + 1}, "",
+                        "one YAML document (the keys of a second, after '---', would be ignored)",
+                        "document " + std::to_string(k + 1) + " (" + describe_found(document) + ")");
+    }
   } catch (const YAML::Exception& error) {
     throw ConfigError({file, error.mark.line + 1, error.mark.column + 1},
                       enclosing_top_level_key(text.str(), error.mark.line, error.mark.column), "valid YAML",
                       error.msg);
   }
-  // A scene is one document: keys in a second one (after `---`) would be ignored without a word.
-  // An empty document after it (a trailing `---`) holds nothing to ignore.
-  for (std::size_t k = 1; k < documents.size(); ++k) {
-    if (documents[k].IsNull()) continue;
-    const YAML::Mark start = documents[k].Mark();
-    throw ConfigError({file, start.line + 1, start.column + 1}, "",
-                      "one YAML document (the keys of a second, after '---', would be ignored)",
-                      "document " + std::to_string(k + 1) + " (" + describe_found(documents[k]) + ")");
-  }
-  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (!root.IsMap()) {
     const bool empty = !root.IsDefined() || root.IsNull();
     const SourceLocation where =
