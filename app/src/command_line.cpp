@@ -157,7 +157,8 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
     std::vector<CommandInput> inputs{{scene_file, "the scene"}};
     if (particles.has("from")) inputs.push_back({particles.text("from"), "particles.from"});
     check_writable_output(run_options.output_path, "output", true, inputs);
-    if (run_options.resume) check_writable_output(checkpoint_path_of(run_options.output_path), "checkpoint", true, inputs);
+    // Every run writes its checkpoint beside the output, or removes an old one there.
+    check_writable_output(checkpoint_path_of(run_options.output_path), "checkpoint", true, inputs);
     if (!summary_file.empty()) {
       inputs.push_back({run_options.output_path, "the output"});
       // A resumed run replaces the summary its stopped part wrote.

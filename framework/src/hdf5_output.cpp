@@ -569,25 +569,18 @@ void Hdf5Output::restore_series_extents(const std::string& group, const std::vec
   std::map<std::string, std::uint64_t> wanted;
   for (const SeriesExtent& extent : extents) wanted.emplace(extent.dataset, extent.rows);
   const std::vector<SeriesExtent> present_series = list_series(file, path_, group);
+  std::map<std::string, std::uint64_t> present_rows;
+  for (const SeriesExtent& present : present_series) present_rows.emplace(present.dataset, present.rows);
   // Everything is checked before anything is cut: a file that does not fit its checkpoint is left as it is.
-  std::size_t found = 0;
-  for (const SeriesExtent& present : present_series) {
-    const auto listed = wanted.find(present.dataset);
-    if (listed == wanted.end()) continue;
-    ++found;
-    if (listed->second > present.rows) {
-      throw std::runtime_error(path_ + ": " + present.dataset + " holds " + std::to_string(present.rows) +
-                               " rows, fewer than the " + std::to_string(listed->second) +
-                               " its checkpoint recorded (the file was damaged or changed); nothing was changed");
+  for (const auto& [dataset, rows] : wanted) {
+    const auto present = present_rows.find(dataset);
+    if (present == present_rows.end()) {
+      throw std::runtime_error(path_ + ": " + dataset + " is missing, but its checkpoint recorded it; nothing was changed");
     }
-  }
-  if (found != wanted.size()) {
-    for (const SeriesExtent& extent : extents) {
-      if (std::none_of(present_series.begin(), present_series.end(),
-                       [&](const SeriesExtent& present) { return present.dataset == extent.dataset; })) {
-        throw std::runtime_error(path_ + ": " + extent.dataset +
-                                 " is missing, but its checkpoint recorded it; nothing was changed");
-      }
+    if (rows > present->second) {
+      throw std::runtime_error(path_ + ": " + dataset + " holds " + std::to_string(present->second) +
+                               " rows, fewer than the " + std::to_string(rows) +
+                               " its checkpoint recorded (the file was damaged or changed); nothing was changed");
     }
   }
   for (const SeriesExtent& present : present_series) {

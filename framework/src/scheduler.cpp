@@ -34,18 +34,14 @@ std::string Scheduler::not_resumable_because() const {
 
 void Scheduler::write_checkpoint(Sink& state) const {
   write_value(state, "events", events_);
-  Sink& start = state.group("started_at");
-  write_value(start, "step", started_at_.step);
-  write_value(start, "time", started_at_.time);
-  write_value(start, "strain", started_at_.strain);
+  write_clock(state.group("started_at"), started_at_);
   Sink& observers = state.group("observers");
   for (const auto& scheduled : observers_) scheduled.observer->write_checkpoint(observers.group(scheduled.name));
 }
 
 void Scheduler::read_checkpoint(const StateReader& state) {
   events_ = state.integer("events");
-  const StateReader start = state.group("started_at");
-  started_at_ = Clock{.step = start.integer("step"), .time = start.real("time"), .strain = start.real("strain")};
+  started_at_ = state.group("started_at").clock();
   const StateReader observers = state.group("observers");
   for (auto& scheduled : observers_) scheduled.observer->read_checkpoint(observers.group(scheduled.name));
 }

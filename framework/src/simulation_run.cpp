@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <cstring>
 #include <filesystem>
 #include <sstream>
 
@@ -228,10 +227,8 @@ class SimulationRun::Checkpoints {
     file.commit();
     last_ = std::chrono::steady_clock::now();
     last_strain_ = clock.strain;
-    written_ = true;
   }
   [[nodiscard]] const std::string& path() const { return path_; }
-  [[nodiscard]] bool written() const { return written_; }
 
  private:
   const SimulationRun& run_;
@@ -241,7 +238,6 @@ class SimulationRun::Checkpoints {
   std::chrono::steady_clock::time_point started_;
   std::chrono::steady_clock::time_point last_;
   double last_strain_;
-  bool written_ = false;
 };
 
 namespace {
@@ -349,52 +345,52 @@ RunReport SimulationRun::execute(ProgressReporter* progress) {
   }
   outcome.wall_seconds = checkpoints.wall_seconds();
 
-  std::string status;
-  if (header_written) try {
-    if (!outcome.write_failed) scheduler.finish(report.summary);
-    if (outcome.write_failed) {
-      status = "failed: " + outcome.failure;
-    } else if (outcome.completed) {
-      physics_->write_state(root.group("final"));
-      status = "complete";
-    } else if (outcome.stop_signal != 0) {
-      std::ostringstream text;
-      text << "interrupted: " << signal_name(outcome.stop_signal) << " at step " << outcome.final_clock.step
-           << " (strain " << outcome.final_clock.strain << ")";
-      text << (report.checkpoint.empty() ? "; no checkpoint (" + checkpoints.blocker(scheduler) + ")"
-                                         : "; continue it with --resume from " + report.checkpoint);
-      status = text.str();
-    } else {
-      // The state at the failure is kept for diagnosis, but not as /final/: a later run must not
-      // start from a blown-up configuration by accident.
-      physics_->write_state(root.group("failed_state"));
-      status = "failed: " + outcome.failure;
-    }
-    // The facts again as they stand at the end (a step or stiffness that changed on the way).
-    Sink& facts = root.group("facts");
-    for (const auto& [key, value] : physics_->facts()) facts.set_attribute(key, std::string_view(value));
-    for (const auto& [key, value] : physics_->figures()) facts.set_attribute(key, value);
-    root.set_attribute("status", std::string_view(status));
-    output.flush();
-  } catch (const std::exception& error) {
-    if (!outcome.write_failed) {
-      outcome.failure = std::string("writing the output failed: ") + error.what();
-      outcome.write_failed = true;
-      outcome.completed = false;
-    }
-    // Where the file still takes a write, it says why it ends here.
+  // Where the file still takes a write, it says why the run ends here.
+  const auto mark_failed = [&] {
     try {
       root.set_attribute("status", std::string_view("failed: " + outcome.failure));
       output.flush();
     } catch (const std::exception&) {
     }
-  }
-  else if (options_.resume) {
+  };
+  if (header_written) {
     try {
-      root.set_attribute("status", std::string_view("failed: " + outcome.failure));
+      std::string status;
+      if (!outcome.write_failed) scheduler.finish(report.summary);
+      if (outcome.write_failed) {
+        status = "failed: " + outcome.failure;
+      } else if (outcome.completed) {
+        physics_->write_state(root.group("final"));
+        status = "complete";
+      } else if (outcome.stop_signal != 0) {
+        std::ostringstream text;
+        text << "interrupted: " << signal_name(outcome.stop_signal) << " at step " << outcome.final_clock.step
+             << " (strain " << outcome.final_clock.strain << ")";
+        text << (report.checkpoint.empty() ? "; no checkpoint (" + checkpoints.blocker(scheduler) + ")"
+                                           : "; continue it with --resume from " + report.checkpoint);
+        status = text.str();
+      } else {
+        // The state at the failure is kept for diagnosis, but not as /final/: a later run must not
+        // start from a blown-up configuration by accident.
+        physics_->write_state(root.group("failed_state"));
+        status = "failed: " + outcome.failure;
+      }
+      // The facts again as they stand at the end (a step or stiffness that changed on the way).
+      Sink& facts = root.group("facts");
+      for (const auto& [key, value] : physics_->facts()) facts.set_attribute(key, std::string_view(value));
+      for (const auto& [key, value] : physics_->figures()) facts.set_attribute(key, value);
+      root.set_attribute("status", std::string_view(status));
       output.flush();
-    } catch (const std::exception&) {
+    } catch (const std::exception& error) {
+      if (!outcome.write_failed) {
+        outcome.failure = std::string("writing the output failed: ") + error.what();
+        outcome.write_failed = true;
+        outcome.completed = false;
+      }
+      mark_failed();
     }
+  } else if (options_.resume) {
+    mark_failed();  // the resumed file is the old run's: it must not go on saying `interrupted`
   }
   if (outcome.completed && !outcome.write_failed) {
     // The run no longer needs it, and a stale checkpoint must not continue a finished run.

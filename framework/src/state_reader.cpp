@@ -51,6 +51,8 @@ std::vector<std::string> StateReader::names(const std::string& name) const {
   return names;
 }
 
+Clock StateReader::clock() const { return {.step = integer("step"), .time = real("time"), .strain = real("strain")}; }
+
 StateReader StateReader::group(const std::string& name) const { return StateReader(*input_, child(name)); }
 
 std::vector<std::string> StateReader::groups() const { return input_->child_groups(group_); }
@@ -61,6 +63,12 @@ void write_value(Sink& sink, std::string_view name, double value) {
 
 void write_value(Sink& sink, std::string_view name, std::int64_t value) {
   sink.write(name, std::span<const std::int64_t>(&value, 1), {1});
+}
+
+void write_clock(Sink& sink, const Clock& clock) {
+  write_value(sink, "step", clock.step);
+  write_value(sink, "time", clock.time);
+  write_value(sink, "strain", clock.strain);
 }
 
 void write_names(Sink& sink, std::string_view name, const std::vector<std::string>& names) {

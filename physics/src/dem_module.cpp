@@ -379,9 +379,7 @@ void DemModule::write_checkpoint(Sink& state) const {
     terms_[t]->write_checkpoint(terms.group(std::to_string(t) + "_" + std::string(terms_[t]->name())), particles_);
   }
   Sink& clock = state.group("clock");
-  write_value(clock, "step", clock_.step);
-  write_value(clock, "time", clock_.time);
-  write_value(clock, "strain", clock_.strain);
+  write_clock(clock, clock_);
   write_value(clock, "step_base", step_base_);
   write_value(clock, "time_base", time_base_);
   write_value(state, "timestep", integrator_.timestep());
@@ -427,7 +425,7 @@ void DemModule::read_checkpoint(const StateReader& state) {
     terms_[t]->read_checkpoint(terms.group(name));
   }
   const StateReader clock = state.group("clock");
-  clock_ = Clock{.step = clock.integer("step"), .time = clock.real("time"), .strain = clock.real("strain")};
+  clock_ = clock.clock();
   step_base_ = clock.integer("step_base");
   time_base_ = clock.real("time_base");
   integrator_.set_timestep(state.real("timestep"));

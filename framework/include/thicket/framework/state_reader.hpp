@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "thicket/framework/clock.hpp"
 #include "thicket/framework/linear_algebra.hpp"
 #include "thicket/framework/sink.hpp"
 
@@ -30,6 +31,8 @@ class StateReader {
   // A list of names write_names wrote (one per line of a text dataset).
   [[nodiscard]] std::vector<std::string> names(const std::string& name) const;
   [[nodiscard]] StateReader group(const std::string& name) const;
+  // The clock write_clock wrote into this group (step, time, strain).
+  [[nodiscard]] Clock clock() const;
   // The names of the child groups, sorted.
   [[nodiscard]] std::vector<std::string> groups() const;
   [[nodiscard]] const std::string& path() const { return group_; }
@@ -44,6 +47,8 @@ class StateReader {
 // write_vectors of vector_datasets.hpp).
 void write_value(Sink& sink, std::string_view name, double value);
 void write_value(Sink& sink, std::string_view name, std::int64_t value);
+// A clock as three values of `sink`: step, time, strain (StateReader::clock reads them).
+void write_clock(Sink& sink, const Clock& clock);
 // Names without line breaks (series, groups, dataset paths), as one text dataset.
 void write_names(Sink& sink, std::string_view name, const std::vector<std::string>& names);
 
