@@ -1,6 +1,19 @@
 # End-to-end tests of the `thicket` command, as a user runs it. The checks read the HDF5
 # output with Debian's python3-h5py (/usr/bin/python3, installed by scripts/ensure_dependencies.sh).
 set(THICKET_PYTHON /usr/bin/python3)
+# One ctest case per function of a test script: cli.<prefix><case>, run as
+# `SCRIPT CASE --thicket BIN --source DIR --workdir DIR` (tests/cli/case_runner.py), label cli.
+function(thicket_add_cli_cases script prefix)
+  cmake_parse_arguments(arg "" "" "CASES;PROPERTIES" ${ARGN})
+  foreach(case IN LISTS arg_CASES)
+    add_test(NAME cli.${prefix}${case}
+             COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/${script} ${case}
+                     --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
+                     --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/${prefix}${case})
+    set_tests_properties(cli.${prefix}${case} PROPERTIES LABELS cli TIMEOUT 300 ${arg_PROPERTIES})
+  endforeach()
+endfunction()
+
 set(cli_cases
   quickstart_scene_runs
   summary_has_run_figures_and_means
@@ -22,24 +35,14 @@ set(cli_cases
   auto_stiffness_settles_before_the_averages_and_is_reported
   compression_reaches_the_volume_fraction_before_the_averages
   version_and_help)
-foreach(case IN LISTS cli_cases)
-  add_test(NAME cli.${case}
-           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.py ${case}
-                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
-                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/${case})
-  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 300)
-endforeach()
+thicket_add_cli_cases(cli_tests.py "" CASES ${cli_cases})
 
 # Stopping, checkpoints, --resume and write failures (tests/cli/continuation_tests.py).
-foreach(case IN ITEMS a_resumed_run_is_bitwise_the_uninterrupted_one a_resumed_run_with_the_stiffness_rule_is_bitwise
+thicket_add_cli_cases(continuation_tests.py "" CASES a_resumed_run_is_bitwise_the_uninterrupted_one
+                      a_resumed_run_with_the_stiffness_rule_is_bitwise
                       each_stop_signal_ends_the_run_as_interrupted resume_refuses_what_it_cannot_continue
-                      a_full_disk_fails_the_run_and_never_crashes a_bad_restart_state_is_refused_at_particles_from)
-  add_test(NAME cli.${case}
-           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/continuation_tests.py ${case}
-                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
-                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/${case})
-  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 300)
-endforeach()
+                      a_full_disk_fails_the_run_and_never_crashes
+                      a_bad_restart_state_is_refused_at_particles_from)
 
 # The out-of-tree plugin workflow: install, build observers/examples against the install,
 # run a scene that loads it (tests/cli/plugin_out_of_tree.sh). It installs the current build,
@@ -52,56 +55,33 @@ set_tests_properties(cli.plugin_out_of_tree PROPERTIES LABELS cli TIMEOUT 600)
 
 # Internal consistency of the observers on a short dense frictional run
 # (tests/cli/observer_consistency.py). A case whose observer is not built in exits 77: skipped.
-foreach(case IN ITEMS rheology_and_coordination_agree force_distribution_is_normalised
-                      huge_friction_mobilizes_nothing)
-  add_test(NAME cli.observers.${case}
-           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/observer_consistency.py ${case}
-                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
-                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/observers.${case})
-  set_tests_properties(cli.observers.${case} PROPERTIES LABELS cli TIMEOUT 300 SKIP_RETURN_CODE 77)
-endforeach()
+thicket_add_cli_cases(observer_consistency.py "observers." CASES rheology_and_coordination_agree
+                      force_distribution_is_normalised huge_friction_mobilizes_nothing
+                      PROPERTIES SKIP_RETURN_CODE 77)
 
 # `thicket sweep` (tests/cli/sweep_tests.py): grid, resume, a killed point redone, a bad point
 # refused before any work, and the points split over `mpirun -np 2` (openmpi-bin from Debian).
-foreach(case IN ITEMS sweep_runs_resumes_and_redoes_half_written sweep_killed_mid_point_is_resumed
-                      a_stopped_sweep_stops_its_points_and_continues_them two_sweeps_on_one_folder_never_run_a_point_twice
-                      sweep_with_a_bad_point_runs_nothing sweep_under_mpirun_splits_the_points
-                      sweep_check_validates_without_running
+thicket_add_cli_cases(sweep_tests.py "" CASES sweep_runs_resumes_and_redoes_half_written
+                      sweep_killed_mid_point_is_resumed a_stopped_sweep_stops_its_points_and_continues_them
+                      two_sweeps_on_one_folder_never_run_a_point_twice sweep_with_a_bad_point_runs_nothing
+                      sweep_under_mpirun_splits_the_points sweep_check_validates_without_running
                       sweep_point_the_physics_refuses_is_failed_with_its_message)
-  add_test(NAME cli.${case}
-           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_tests.py ${case}
-                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
-                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/${case})
-  set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 300)
-endforeach()
 
 # scripts/plot.py on real outputs: the PNGs it announces exist, missing data is skipped with a message.
-foreach(case IN ITEMS plots_every_figure_of_a_full_run skips_what_the_file_does_not_have)
-  add_test(NAME cli.plot.${case}
-           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/plot_tests.py ${case}
-                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
-                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/plot.${case})
-  set_tests_properties(cli.plot.${case} PROPERTIES LABELS cli TIMEOUT 300)
-endforeach()
+thicket_add_cli_cases(plot_tests.py "plot." CASES plots_every_figure_of_a_full_run
+                      skips_what_the_file_does_not_have)
 
 # scripts/paper_figures.py on a tiny real sweep (tests/cli/paper_figures_tests.py): every figure
 # and table is written, and the tables hold what the points' summaries say.
-foreach(case IN ITEMS draws_every_figure_and_tables_of_what_the_points_measured exported_data_redraws_the_same_tables
-                      same_points_as_keeps_only_the_points_another_index_repeats refuses_what_is_not_a_sweep_index)
-  add_test(NAME cli.paper_figures.${case}
-           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paper_figures_tests.py ${case}
-                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
-                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/paper_figures.${case})
-  set_tests_properties(cli.paper_figures.${case} PROPERTIES LABELS cli TIMEOUT 300)
-endforeach()
+thicket_add_cli_cases(paper_figures_tests.py "paper_figures." CASES
+                      draws_every_figure_and_tables_of_what_the_points_measured
+                      exported_data_redraws_the_same_tables
+                      same_points_as_keeps_only_the_points_another_index_repeats
+                      refuses_what_is_not_a_sweep_index)
 
 # The committed results of the long studies and sweeps are what their committed data makes
 # (tests/cli/committed_results_tests.py): the tables are redrawn from the data alone and compared.
-foreach(case IN ITEMS hard_sphere_study_tables_are_what_its_data_makes reproduction_tables_are_what_its_data_makes
-                 low_stokes_tables_are_what_their_data_makes finite_size_tables_are_what_their_data_makes)
-  add_test(NAME cli.committed_results.${case}
-           COMMAND ${THICKET_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/committed_results_tests.py ${case}
-                   --thicket $<TARGET_FILE:thicket> --source ${PROJECT_SOURCE_DIR}
-                   --workdir ${CMAKE_CURRENT_BINARY_DIR}/work/committed_results.${case})
-  set_tests_properties(cli.committed_results.${case} PROPERTIES LABELS cli TIMEOUT 300)
-endforeach()
+thicket_add_cli_cases(committed_results_tests.py "committed_results." CASES
+                      hard_sphere_study_tables_are_what_its_data_makes
+                      reproduction_tables_are_what_its_data_makes low_stokes_tables_are_what_their_data_makes
+                      finite_size_tables_are_what_their_data_makes)
