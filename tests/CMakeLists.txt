@@ -21,6 +21,13 @@ thicket_add_test_folder(framework thicket::framework HDF5::HDF5)
 # Stand-in plugins (good, wrong ABI, not a plugin, ...) loaded by tests/framework/test_plugin_loader.cpp.
 add_subdirectory(framework/plugin_fixtures)
 thicket_add_test_folder(physics thicket::physics)
+# The example force plugin (physics/examples), also built here: tests/physics/force_plugin_test.cpp
+# loads it as a scene would and checks its force against the analytic law.
+add_library(fixture_example_repulsion MODULE ${PROJECT_SOURCE_DIR}/physics/examples/electrostatic_repulsion.cpp)
+set_target_properties(fixture_example_repulsion PROPERTIES PREFIX "" OUTPUT_NAME example_repulsion
+                      LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests/plugin_fixtures)
+target_link_libraries(fixture_example_repulsion PRIVATE thicket::physics thicket_warnings)
+add_dependencies(thicket_tests_physics fixture_example_repulsion)
 thicket_add_test_folder(graphs thicket::graphs)
 # fit_command is tested here too, beside the fits it prints.
 thicket_add_test_folder(analysis thicket::analysis thicket::app)

@@ -24,6 +24,65 @@ std::string to_string(ParameterType type) {
   return "unknown";
 }
 
+ParameterSpec declare(std::string name, ParameterType type, std::string doc) {
+  ParameterSpec spec;
+  spec.name = std::move(name);
+  spec.type = type;
+  spec.doc = std::move(doc);
+  return spec;
+}
+
+ParameterSpec& ParameterSpec::defaults_to(std::string yaml) & {
+  default_value = std::move(yaml);
+  return *this;
+}
+
+ParameterSpec& ParameterSpec::is_required() & {
+  required = true;
+  default_value.clear();
+  return *this;
+}
+
+ParameterSpec& ParameterSpec::greater_than(double min) & {
+  bounds.min = min;
+  bounds.min_inclusive = false;
+  return *this;
+}
+
+ParameterSpec& ParameterSpec::at_least(double min) & {
+  bounds.min = min;
+  bounds.min_inclusive = true;
+  return *this;
+}
+
+ParameterSpec& ParameterSpec::less_than(double max) & {
+  bounds.max = max;
+  bounds.max_inclusive = false;
+  return *this;
+}
+
+ParameterSpec& ParameterSpec::at_most(double max) & {
+  bounds.max = max;
+  bounds.max_inclusive = true;
+  return *this;
+}
+
+ParameterSpec& ParameterSpec::one_of(std::vector<std::string> words) & {
+  choices = std::move(words);
+  return *this;
+}
+
+ParameterSpec& ParameterSpec::of(std::shared_ptr<const ParameterSchema> schema) & {
+  section = std::move(schema);
+  return *this;
+}
+
+ParameterSpec& ParameterSpec::with_items(std::size_t min, std::optional<std::size_t> max) & {
+  min_items = min;
+  max_items = max;
+  return *this;
+}
+
 ParameterSchema& ParameterSchema::add(ParameterSpec spec) {
   // A duplicate would make one declaration silently shadow the other in validation and docs.
   if (find(spec.name) != nullptr) {

@@ -4,7 +4,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "parameter_declaration.hpp"
 
 namespace thicket {
 
@@ -24,12 +23,13 @@ void Registry::add_scene_parameter(ParameterSpec spec) {
   scene_parameters_.push_back(std::move(spec));
 }
 
-void Registry::add_force_term(ComponentInfo info) {
+void Registry::add_force_term(ComponentInfo info, std::shared_ptr<const ComponentBuilder> builder) {
   const auto same_name = [&](const ComponentInfo& known) { return known.name == info.name; };
   if (std::any_of(force_terms_.begin(), force_terms_.end(), same_name)) {
     throw std::invalid_argument("force term '" + info.name + "' registered twice");
   }
   if (!info.schema) info.schema = std::make_shared<const ParameterSchema>(info.name, info.doc);
+  if (builder) force_term_builders_.emplace(info.name, std::move(builder));
   force_terms_.push_back(std::move(info));
 }
 
@@ -62,6 +62,11 @@ void Registry::add_observer(ComponentInfo info, ObserverFactory factory) {
   observers_.emplace(name, ObserverEntry{std::move(info), std::move(full), std::move(factory)});
 }
 
+const ComponentBuilder* Registry::force_term_builder(const std::string& name) const {
+  const auto found = force_term_builders_.find(name);
+  return found == force_term_builders_.end() ? nullptr : found->second.get();
+}
+
 void Registry::set_physics(PhysicsFactory factory) { physics_ = std::move(factory); }
 
 void Registry::add_scene_check(SceneCheck check) { scene_checks_.push_back(std::move(check)); }
@@ -89,7 +94,7 @@ std::unique_ptr<Observer> Registry::make_observer(const std::string& type, const
 
 std::unique_ptr<PhysicsModule> Registry::make_physics(const Settings& scene) const {
   if (!physics_) throw std::logic_error("no physics module is registered (call thicket::physics::register_components)");
-  return physics_(scene);
+  return physics_(scene, *this);
 }
 
 void Registry::check_scene(const Settings& scene) const {
@@ -97,37 +102,33 @@ void Registry::check_scene(const Settings& scene) const {
 }
 
 std::shared_ptr<const ParameterSchema> Registry::trigger_schema() {
-  constexpr bool inclusive = true;
   auto every = std::make_shared<ParameterSchema>("every", "a periodic trigger");
-  every->add(bounded(declare("strain", ParameterType::real,
-                             "observe every time the strain has grown by this much (needs flow)"),
-                     0.0, !inclusive));
-  every->add(bounded(declare("steps", ParameterType::integer, "observe every this many time steps"), 1.0, inclusive));
+  every->add(declare("strain", ParameterType::real, "observe every time the strain has grown by this much (needs flow)")
+                 .greater_than(0.0));
+  every->add(declare("steps", ParameterType::integer, "observe every this many time steps").at_least(1.0));
   every->exactly_one_of({"strain", "steps"});
 
   auto at = std::make_shared<ParameterSchema>("at", "observations at listed strains");
-  ParameterSpec strains = required(bounded(
-      declare("strains", ParameterType::real_list, "observe at the first step on or after each of these strains"),
-      0.0, inclusive));
-  strains.min_items = 1;
-  at->add(strains);
+  at->add(declare("strains", ParameterType::real_list, "observe at the first step on or after each of these strains")
+              .is_required()
+              .at_least(0.0)
+              .with_items(1));
 
   auto after = std::make_shared<ParameterSchema>("after", "the warm-up before observations start");
-  after->add(with_default(bounded(declare("strain", ParameterType::real,
-                                          "observations start at the first event on or after this strain"),
-                                  0.0, inclusive),
-                          "0"));
+  after->add(declare("strain", ParameterType::real, "observations start at the first event on or after this strain")
+                 .defaults_to("0")
+                 .at_least(0.0));
 
   auto schema = std::make_shared<ParameterSchema>("observer", "the keys every observer entry accepts");
-  schema->add(required(declare("type", ParameterType::text, "which observer this entry runs (one of the observers)")));
-  schema->add(with_default(
-      declare("name", ParameterType::text,
-              "output group /observers/<name>/ and summary prefix: letters, digits, _ and -; empty = the type"),
-      "\"\""));
-  schema->add(of_section(declare("every", ParameterType::section, "observe periodically: strain | steps"), every));
-  schema->add(of_section(declare("at", ParameterType::section, "observe at listed strains"), at));
-  schema->add(with_default(
-      of_section(declare("after", ParameterType::section, "the warm-up: events before it are skipped"), after), "{}"));
+  schema->add(declare("type", ParameterType::text, "which observer this entry runs (one of the observers)").is_required());
+  schema->add(declare("name", ParameterType::text,
+                      "output group /observers/<name>/ and summary prefix: letters, digits, _ and -; empty = the type")
+                  .defaults_to("\"\""));
+  schema->add(declare("every", ParameterType::section, "observe periodically: strain | steps").of(every));
+  schema->add(declare("at", ParameterType::section, "observe at listed strains").of(at));
+  schema->add(declare("after", ParameterType::section, "the warm-up: events before it are skipped")
+                  .of(after)
+                  .defaults_to("{}"));
   schema->exactly_one_of({"every", "at"});
   return schema;
 }

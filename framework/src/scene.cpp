@@ -14,7 +14,6 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/parser.h>
 
-#include "parameter_declaration.hpp"
 #include "schema_text.hpp"
 #include "thicket/framework/registry.hpp"
 
@@ -308,9 +307,9 @@ std::vector<OverrideOrigin> apply_overrides(YAML::Node& root, const std::vector<
 std::string scene_folder(const std::string& file) { return std::filesystem::path(file).parent_path().string(); }
 
 ParameterSpec plugins_parameter() {
-  return with_default(declare("plugins", ParameterType::path_list,
-                              "shared objects with observer plugins, loaded before the observers are validated"),
-                      "[]");
+  return declare("plugins", ParameterType::path_list,
+                 "shared objects with observer plugins, loaded before the observers are validated")
+      .defaults_to("[]");
 }
 
 // A name is the output group /observers/<name>/ and the prefix of the summary's keys
@@ -358,40 +357,36 @@ SceneOverride parse_override(const std::string& argument) {
 }
 
 ParameterSchema scene_schema(const Registry& registry) {
-  constexpr bool inclusive = true;
   ParameterSchema schema("scene", "a thicket run: the system, its forces, how long to run and what to observe");
-  schema.add(with_default(bounded(declare("seed", ParameterType::integer,
-                                          "seed of every random choice (packing, ...); same seed, same result"),
-                                  0.0, inclusive),
-                          "1"));
+  schema.add(declare("seed", ParameterType::integer, "seed of every random choice (packing, ...); same seed, same result")
+                 .defaults_to("1")
+                 .at_least(0.0));
 
   auto run = std::make_shared<ParameterSchema>("run", "how long the run lasts");
-  run->add(bounded(declare("strain", ParameterType::real,
-                           "run until the accumulated shear strain reaches this (strain units)"),
-                   0.0, !inclusive));
-  run->add(bounded(declare("steps", ParameterType::integer, "run this many time steps"), 1.0, inclusive));
+  run->add(declare("strain", ParameterType::real, "run until the accumulated shear strain reaches this (strain units)")
+               .greater_than(0.0));
+  run->add(declare("steps", ParameterType::integer, "run this many time steps").at_least(1.0));
   run->exactly_one_of({"strain", "steps"});
-  schema.add(required(of_section(declare("run", ParameterType::section, "how long the run lasts: strain | steps"), run)));
+  schema.add(declare("run", ParameterType::section, "how long the run lasts: strain | steps").of(run).is_required());
 
   for (const ParameterSpec& spec : registry.scene_parameters()) schema.add(spec);
   for (const ScenePreset& preset : registry.scene_presets()) schema.add(preset_parameter(preset));
 
   auto forces = std::make_shared<ParameterSchema>("forces", "the force terms; a term not named here is off");
   for (const ComponentInfo& term : registry.force_terms()) {
-    forces->add(of_section(declare(term.name, ParameterType::section, term.doc), term.schema));
+    forces->add(declare(term.name, ParameterType::section, term.doc).of(term.schema));
   }
-  schema.add(with_default(
-      of_section(declare("forces", ParameterType::section, "the force terms; a term not named here is off"), forces),
-      "{}"));
+  schema.add(declare("forces", ParameterType::section, "the force terms; a term not named here is off")
+                 .of(forces)
+                 .defaults_to("{}"));
 
   schema.add(plugins_parameter());
 
   std::map<std::string, std::shared_ptr<const ParameterSchema>> observer_schemas;
-  ParameterSpec observers = with_default(
-      of_section(declare("observers", ParameterType::section_list,
-                         "what to measure, and when; each entry names its observer by `type`"),
-                 Registry::trigger_schema()),
-      "[]");
+  ParameterSpec observers = declare("observers", ParameterType::section_list,
+                                    "what to measure, and when; each entry names its observer by `type`")
+                                .of(Registry::trigger_schema())
+                                .defaults_to("[]");
   for (const ComponentInfo& observer : registry.observers()) {
     observers.variants.push_back(observer.name);
     observer_schemas.emplace(observer.name, registry.observer_schema(observer.name));
@@ -404,13 +399,11 @@ ParameterSchema scene_schema(const Registry& registry) {
   schema.add(observers);
 
   auto output = std::make_shared<ParameterSchema>("output", "where the results go");
-  output->add(with_default(declare("file", ParameterType::text,
-                                   "HDF5 output file; empty = <scene file stem>.h5 in the current directory"),
-                           "\"\""));
-  output->add(with_default(
-      declare("overwrite", ParameterType::boolean, "replace an existing output file instead of refusing to run"),
-      "false"));
-  schema.add(with_default(of_section(declare("output", ParameterType::section, "where the results go"), output), "{}"));
+  output->add(declare("file", ParameterType::text, "HDF5 output file; empty = <scene file stem>.h5 in the current directory")
+                  .defaults_to("\"\""));
+  output->add(declare("overwrite", ParameterType::boolean, "replace an existing output file instead of refusing to run")
+                  .defaults_to("false"));
+  schema.add(declare("output", ParameterType::section, "where the results go").of(output).defaults_to("{}"));
   return schema;
 }
 

@@ -72,21 +72,18 @@ std::vector<PresetFill> apply_scene_presets(YAML::Node& root, std::span<const Sc
 }
 
 ParameterSpec preset_parameter(const ScenePreset& preset) {
-  ParameterSpec spec;
-  spec.name = preset.key;
-  spec.type = ParameterType::choice;
+  std::vector<std::string> words;
   std::ostringstream doc;
   doc << preset.doc << ". Fills only the keys the scene leaves out:";
   for (const PresetChoice& choice : preset.choices) {
-    spec.choices.push_back(choice.name);
+    words.push_back(choice.name);
     doc << " " << choice.name << " (" << choice.doc << ") =";
     for (std::size_t k = 0; k < choice.values.size(); ++k) {
       doc << (k ? ", " : " ") << choice.values[k].key_path << ": " << choice.values[k].value;
     }
     doc << ";";
   }
-  spec.doc = doc.str();
-  return spec;
+  return declare(preset.key, ParameterType::choice, doc.str()).one_of(std::move(words));
 }
 
 }  // namespace thicket

@@ -68,14 +68,10 @@ class MeanSpeedObserver final : public thicket::Observer {
 std::shared_ptr<const thicket::ParameterSchema> mean_speed_schema() {
   auto schema = std::make_shared<thicket::ParameterSchema>(
       "mean_speed", "Mean particle speed relative to the affine shear flow.");
-  thicket::ParameterSpec scale;
-  scale.name = "scale";
-  scale.type = thicket::ParameterType::real;
-  scale.doc = "Factor the mean speed is multiplied by (e.g. 1 / (shear_rate * diameter)).";
-  scale.default_value = "1.0";  // as YAML text
-  scale.bounds.min = 0.0;
-  scale.bounds.min_inclusive = false;  // > 0, not >= 0
-  schema->add(std::move(scale));
+  schema->add(thicket::declare("scale", thicket::ParameterType::real,
+                               "Factor the mean speed is multiplied by (e.g. 1 / (shear_rate * diameter)).")
+                  .defaults_to("1.0")  // as YAML text
+                  .greater_than(0.0));  // > 0, not >= 0
   return schema;
 }
 

@@ -13,18 +13,16 @@ ComponentInfo CoordinationObserver::info() {
       "Mean contact number Z = 2 N_c / N, with and without rattlers, split by contact state and by species "
       "pair, and the distribution of contacts per particle; Z_within_gap_min counts the pairs closer than the "
       "lubrication's h_min too.");
-  schema->add({.name = "rattler_threshold",
-               .type = ParameterType::integer,
-               .doc = "a particle with fewer contacts than this is a rattler (removed iteratively); "
-                      "4 = d + 1 is the frictionless 3-D rigidity count",
-               .default_value = "4",
-               .bounds = {.min = 1}});
-  schema->add({.name = "max_contacts",
-               .type = ParameterType::integer,
-               .doc = "K: contact_number_fraction has bins k = 0 .. K, the last one holding the particles with "
-                      ">= K contacts",
-               .default_value = "16",
-               .bounds = {.min = 1}});
+  schema->add(declare("rattler_threshold", ParameterType::integer,
+                      "a particle with fewer contacts than this is a rattler (removed iteratively); "
+                      "4 = d + 1 is the frictionless 3-D rigidity count")
+                  .defaults_to("4")
+                  .at_least(1.0));
+  schema->add(declare("max_contacts", ParameterType::integer,
+                      "K: contact_number_fraction has bins k = 0 .. K, the last one holding the particles with "
+                      ">= K contacts")
+                  .defaults_to("16")
+                  .at_least(1.0));
   return {"coordination", schema->doc(), schema};
 }
 

@@ -68,46 +68,33 @@ ComponentInfo ForceDistributionObserver::info() {
       "force_distribution",
       "Contact force distributions: P(theta), theta = F_n/<F_n> per snapshot, averaged over snapshots "
       "with the standard deviation as error bar; P(|F_t|/<|F_t|>); P(theta) by contact state.");
-  ParameterSpec normal_force{.name = "normal_force",
-                             .type = ParameterType::choice,
-                             .doc = "F_n in theta: total = contact + lubrication normal force (the paper), "
-                                    "contact = the contact force F^C_n alone",
-                             .default_value = "total"};
-  normal_force.choices = {"total", "contact"};
-  schema->add(std::move(normal_force));
-  schema->add({.name = "bins",
-               .type = ParameterType::integer,
-               .doc = "number of histogram bins",
-               .default_value = "40",
-               .bounds = {.min = 1}});
-  schema->add({.name = "theta_max",
-               .type = ParameterType::real,
-               .doc = "upper edge of the last bin; larger theta count as overflow",
-               .default_value = "6",
-               .bounds = {.min = 0.0, .min_inclusive = false}});
-  schema->add({.name = "log_bins",
-               .type = ParameterType::boolean,
-               .doc = "logarithmic bins on [theta_min, theta_max) instead of linear bins on [0, theta_max)",
-               .default_value = "false"});
-  schema->add({.name = "theta_min",
-               .type = ParameterType::real,
-               .doc = "lower edge of the first bin with log_bins: true (smaller theta, and theta <= 0, "
-                      "count as underflow); not allowed with linear bins",
-               .default_value = "0.01",
-               .bounds = {.min = 0.0, .min_inclusive = false}});
-  ParameterSpec pairs{.name = "pairs",
-                      .type = ParameterType::choice,
-                      .doc = "which pairs: contacts = the touching pairs (h < 0); within_gap_min = those and the "
-                             "pairs closer than the lubrication's h_min (0 <= h < h_min, only their lubrication force)",
-                      .default_value = "contacts"};
-  pairs.choices = {"contacts", "within_gap_min"};
-  schema->add(std::move(pairs));
-  schema->add({.name = "run_normalised",
-               .type = ParameterType::boolean,
-               .doc = "also P(theta) with theta = F_n / <F_n> over every contact of every observed snapshot "
+  schema->add(declare("normal_force", ParameterType::choice,
+                      "F_n in theta: total = contact + lubrication normal force (the paper), "
+                      "contact = the contact force F^C_n alone")
+                  .one_of({"total", "contact"})
+                  .defaults_to("total"));
+  schema->add(declare("bins", ParameterType::integer, "number of histogram bins").defaults_to("40").at_least(1.0));
+  schema->add(declare("theta_max", ParameterType::real, "upper edge of the last bin; larger theta count as overflow")
+                  .defaults_to("6")
+                  .greater_than(0.0));
+  schema->add(declare("log_bins", ParameterType::boolean,
+                      "logarithmic bins on [theta_min, theta_max) instead of linear bins on [0, theta_max)")
+                  .defaults_to("false"));
+  schema->add(declare("theta_min", ParameterType::real,
+                      "lower edge of the first bin with log_bins: true (smaller theta, and theta <= 0, "
+                      "count as underflow); not allowed with linear bins")
+                  .defaults_to("0.01")
+                  .greater_than(0.0));
+  schema->add(declare("pairs", ParameterType::choice,
+                      "which pairs: contacts = the touching pairs (h < 0); within_gap_min = those and the "
+                      "pairs closer than the lubrication's h_min (0 <= h < h_min, only their lubrication force)")
+                  .one_of({"contacts", "within_gap_min"})
+                  .defaults_to("contacts"));
+  schema->add(declare("run_normalised", ParameterType::boolean,
+                      "also P(theta) with theta = F_n / <F_n> over every contact of every observed snapshot "
                       "(pdf_run_mean, pdf_run_std), not per snapshot; keeps every observed normal force in "
-                      "memory until the end of the run",
-               .default_value = "false"});
+                      "memory until the end of the run")
+                  .defaults_to("false"));
   return {"force_distribution", schema->doc(), schema};
 }
 

@@ -13,12 +13,7 @@ namespace thicket::observers {
 namespace {
 
 ParameterSpec flag(const std::string& name, const std::string& doc, const std::string& default_value) {
-  ParameterSpec spec;
-  spec.name = name;
-  spec.type = ParameterType::boolean;
-  spec.doc = doc;
-  spec.default_value = default_value;
-  return spec;
+  return declare(name, ParameterType::boolean, doc).defaults_to(default_value);
 }
 
 }  // namespace
@@ -33,29 +28,23 @@ ComponentInfo ForceNetworkObserver::info() {
   schema->add(flag("sliding", "also analyse the sliding (mobilized) contacts", "false"));
   schema->add(flag("keep_contacts", "store each snapshot's contact list, for `thicket graph` after the run", "true"));
   schema->add(flag("betweenness", "record the betweenness centrality of the whole network (O(V E): slow)", "false"));
-  ParameterSpec format;
-  format.name = "export";
-  format.type = ParameterType::choice;
-  format.doc = "also store each snapshot's whole graph as text: graphml (NetworkX, Gephi) or dot (Graphviz)";
-  format.default_value = "none";
-  format.choices = {"none", "graphml", "dot"};
-  schema->add(std::move(format));
-  schema->add({.name = "chain_angle",
-               .type = ParameterType::real,
-               .doc = "force chains (Peters et al. 2005): largest angle, in degrees, between a link and both "
-                      "grains' major principal stress directions",
-               .default_value = "45",
-               .bounds = {.min = 0.0, .max = 90.0, .min_inclusive = false}});
-  schema->add({.name = "chain_stress_factor",
-               .type = ParameterType::real,
-               .doc = "force chains: a grain is highly stressed when |sigma_1| exceeds this times the mean |sigma_1|",
-               .default_value = "1",
-               .bounds = {.min = 0.0}});
-  schema->add({.name = "chain_min_length",
-               .type = ParameterType::integer,
-               .doc = "force chains: the fewest grains a chain has",
-               .default_value = "3",
-               .bounds = {.min = 2.0}});
+  schema->add(declare("export", ParameterType::choice,
+                      "also store each snapshot's whole graph as text: graphml (NetworkX, Gephi) or dot (Graphviz)")
+                  .one_of({"none", "graphml", "dot"})
+                  .defaults_to("none"));
+  schema->add(declare("chain_angle", ParameterType::real,
+                      "force chains (Peters et al. 2005): largest angle, in degrees, between a link and both "
+                      "grains' major principal stress directions")
+                  .defaults_to("45")
+                  .greater_than(0.0)
+                  .at_most(90.0));
+  schema->add(declare("chain_stress_factor", ParameterType::real,
+                      "force chains: a grain is highly stressed when |sigma_1| exceeds this times the mean |sigma_1|")
+                  .defaults_to("1")
+                  .at_least(0.0));
+  schema->add(declare("chain_min_length", ParameterType::integer, "force chains: the fewest grains a chain has")
+                  .defaults_to("3")
+                  .at_least(2.0));
   return {"force_network", schema->doc(), schema};
 }
 

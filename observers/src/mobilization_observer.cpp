@@ -46,11 +46,11 @@ ComponentInfo MobilizationObserver::info() {
       "mobilization",
       "Fractions of contacts with friction active (CLM: |F_n| > F_CLM) and at the Coulomb limit "
       "(mobilized); needs forces.contact, whose friction, critical_load and cap it reads.");
-  schema->add({.name = "tolerance",
-               .type = ParameterType::real,
-               .doc = "a frictional contact is mobilized when |F_t| >= (1 - tolerance) x its Coulomb cap",
-               .default_value = "1e-6",
-               .bounds = {.min = 0.0, .max = 1.0, .min_inclusive = true, .max_inclusive = false}});
+  schema->add(declare("tolerance", ParameterType::real,
+                      "a frictional contact is mobilized when |F_t| >= (1 - tolerance) x its Coulomb cap")
+                  .defaults_to("1e-6")
+                  .at_least(0.0)
+                  .less_than(1.0));
   return {"mobilization", schema->doc(), schema};
 }
 

@@ -59,6 +59,10 @@ void RheologyObserver::observe(const SnapshotView& snapshot, Sink& sink) {
   for (const auto& [part, tensor] : named_parts) {
     statistics_.record_row(sink, "stress_" + part, symmetric_components(*tensor), symmetric_component_names);
   }
+  // A plugin force term's part under its own name (stress_<term>, eta_s_<term>).
+  for (const auto& [term, tensor] : parts.other_terms) {
+    statistics_.record_row(sink, "stress_" + term, symmetric_components(tensor), symmetric_component_names);
+  }
   // Stress in units of eta_f * gdot: eta_s = sigma_xy / (eta_f gdot) (physics.md). Without
   // flow there is no viscosity to report.
   const double scale = snapshot.fluid_viscosity * snapshot.box.shear_rate;
@@ -67,6 +71,7 @@ void RheologyObserver::observe(const SnapshotView& snapshot, Sink& sink) {
     for (const auto& [part, tensor] : named_parts) {
       if (part != "total") statistics_.record(sink, "eta_s_" + part, (*tensor)(0, 1) / scale);
     }
+    for (const auto& [term, tensor] : parts.other_terms) statistics_.record(sink, "eta_s_" + term, tensor(0, 1) / scale);
   }
   statistics_.record(sink, "shear_stress", total(0, 1));
   statistics_.record(sink, "N1", total(0, 0) - total(1, 1));

@@ -40,11 +40,18 @@ ContactForce::ContactForce(const ContactParameters& parameters)
   }
 }
 
-void ContactForce::restore_springs(std::span<const TangentialSpring> springs) {
+bool ContactForce::restore_tangential_springs(std::span<const TangentialSpring> springs) {
   // A frictionless term keeps no history (and pays nothing for it).
-  if (!frictional()) return;
+  if (!frictional()) return false;
   detached_.restore(springs);
   springs_detached_ = true;
+  return true;
+}
+
+void ContactForce::describe_timescales(TimescaleInputs& inputs) const {
+  inputs.contact_stiffness = parameters_.stiffness;
+  inputs.contact_damping = parameters_.damping;
+  inputs.contact_damping_ratio = parameters_.damping_ratio;
 }
 
 void ContactForce::keep_held_springs(std::span<const NeighbourPair> pairs, const ParticleSystem& particles,
@@ -417,7 +424,7 @@ void ContactForce::read_checkpoint(const StateReader& state) {
     springs[s] = {static_cast<std::uint64_t>(ids[2 * s]), static_cast<std::uint64_t>(ids[2 * s + 1]), stretch[s]};
   }
   // Found again by ids at the next add_forces, as after a neighbour-list rebuild.
-  restore_springs(springs);
+  restore_tangential_springs(springs);
 }
 
 }  // namespace thicket::physics

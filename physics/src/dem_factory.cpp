@@ -12,14 +12,13 @@
 
 #include "thicket/framework/config_error.hpp"
 #include "thicket/framework/simulation_error.hpp"
+#include "thicket/physics/builtin_force_terms.hpp"
 #include "thicket/physics/compression_packer.hpp"
-#include "thicket/physics/contact_force.hpp"
 #include "thicket/physics/dem_scene.hpp"
 #include "thicket/physics/final_state.hpp"
-#include "thicket/physics/lubrication_force.hpp"
+#include "thicket/physics/force_term_registry.hpp"
 #include "thicket/physics/random_insertion_packer.hpp"
 #include "thicket/physics/species_mix.hpp"
-#include "thicket/physics/stokes_drag.hpp"
 #include "thicket/physics/spatial_order.hpp"
 #include "thicket/physics/timestep_rule.hpp"
 
@@ -180,231 +179,238 @@ double smallest_diameter(const std::vector<ParticleSeed>& seeds) {
   return d;
 }
 
+InitialState initial_state(const Settings& scene, Facts& facts) {
+  const Settings& particles = scene.section("particles");
+  if (particles.has("count")) return packed_state(scene, particles, facts);
+  if (particles.has("explicit")) return explicit_state(scene, particles, facts);
+  return restart_state(particles, facts);
+}
+
+// rho from particles.density, or from the Stokes number St = rho gdot d_s^2 / eta_f
+// (docs/physics.md, "Units").
+double particle_density(const Settings& scene, double d_s, double shear_rate, double viscosity) {
+  const Settings& flow = scene.section("flow");
+  return flow.has("stokes_number") ? flow.real("stokes_number") * viscosity / (shear_rate * d_s * d_s)
+                                   : scene.section("particles").real("density");
+}
+
+// Every sphere size present, by species rank (0..K-1, one mass per size).
+std::vector<SphereSpecies> sphere_species(const ParticleSystem& particles) {
+  std::vector<SphereSpecies> species;
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    if (particles.species[k] >= species.size()) species.resize(particles.species[k] + std::size_t{1});
+    species[particles.species[k]] = SphereSpecies{particles.radius[k], particles.mass[k]};
+  }
+  return species;
+}
+
+// A restart continues the tangential springs of /final/contacts in the term that keeps them
+// (a frictionless scene keeps none).
+void continue_springs(std::vector<std::unique_ptr<ForceTerm>>& terms, const InitialState& initial,
+                      const Settings& particles, Facts& facts) {
+  for (const std::unique_ptr<ForceTerm>& term : terms) {
+    try {
+      if (term->restore_tangential_springs(initial.springs) && !initial.springs.empty()) {
+        facts.emplace_back("contact_history", std::to_string(initial.springs.size()) +
+                                                  " tangential springs continued from " + particles.text("from"));
+      }
+    } catch (const std::invalid_argument& error) {
+      particles.fail("from", "a consistent /final/contacts", error.what());
+    }
+  }
+}
+
+// The facts of the step: the time scales, the step, its rule and its limit.
+Facts step_facts(const TimescaleInputs& inputs, const std::vector<Timescale>& model_scales, const TimestepChoice& chosen,
+                 double safety, bool adaptive, const AdaptiveTimestepSettings& adaptive_settings) {
+  Facts out;
+  for (const Timescale& scale : model_scales) {
+    out.emplace_back(scale.key, number_text(scale.value) + " (" + scale.name + ")");
+  }
+  if (const std::optional<OverlapDamping> damping = overlap_damping(inputs)) {
+    // Said because nothing else shows it: at a fixed Stokes number a stiffer k_n makes the
+    // contacts bounce, and frictional flows then leave the overdamped limit.
+    out.emplace_back("contact_damping",
+                     "damping ratio " + number_text(damping->damping_ratio) + ", restitution " +
+                         number_text(damping->restitution) +
+                         " (two small spheres in overlap, damped by the lubrication at h_min, a contact dashpot "
+                         "and the drag, as the scene has them; below about 0.5 stiff frictional contacts bounce "
+                         "and the flow is not the overdamped one: docs/speed-accuracy.md, \"Inertia\")");
+  }
+  out.emplace_back("timestep", number_text(chosen.timestep));
+  out.emplace_back("timestep_rule",
+                   chosen.automatic ? "auto: safety " + number_text(safety) + " x " +
+                                          number_text(chosen.limiting_fraction) + " x the " + chosen.limiting_scale +
+                                          (adaptive ? "; adapting: halved while a particle moves more than " +
+                                                          number_text(adaptive_settings.target_step_fraction) +
+                                                          " of its diameter per step relative to the flow, down "
+                                                          "to 2^-" +
+                                                          std::to_string(adaptive_settings.max_halvings) + " of it"
+                                                    : "")
+                                    : "fixed");
+  if (chosen.stable_limit) {
+    out.emplace_back("timestep_limit", number_text(*chosen.stable_limit) + " (" + chosen.stable_limit_scale + ")");
+  }
+  return out;
+}
+
+// The step from the terms' time scales: auto, or the scene's fixed one checked against the
+// stability limit. Sets the options' step, adaptive policy and (with a stiffness rule) the
+// step as a function of k_n; appends the step's facts.
+void choose_step(const Settings& integrator_settings, const TimescaleInputs& inputs, DemOptions& options, Facts& facts) {
+  const IntegratorParameters integrator = integrator_binding().read(integrator_settings);
+  const std::vector<Timescale> scales = model_timescales(inputs);
+  const std::optional<double> fixed =
+      integrator.timestep_is_auto ? std::nullopt : std::optional<double>(integrator.timestep);
+  const TimestepChoice choice = choose_timestep(scales, fixed, integrator.safety);
+  if (!fixed && choice.stable_limit && choice.timestep > *choice.stable_limit * (1.0 + 1e-12)) {
+    integrator_settings.fail("safety",
+                             "safety <= " + number_text(integrator.safety * *choice.stable_limit / choice.timestep) +
+                                 " (the auto step " + number_text(choice.timestep) +
+                                 " would pass the stability limit " + number_text(*choice.stable_limit) +
+                                 " set by the " + choice.stable_limit_scale + ")",
+                             number_text(integrator.safety));
+  }
+  // A step written as the limit itself (e.g. 0.5 tau_v to six digits) is accepted: 1e-6 relative slack.
+  if (fixed && choice.stable_limit && *fixed > *choice.stable_limit * (1.0 + 1e-6) && !integrator.allow_unstable) {
+    integrator_settings.fail("timestep",
+                             "timestep <= " + number_text(*choice.stable_limit) + " (the stability limit set by the " +
+                                 choice.stable_limit_scale +
+                                 "; use auto, a smaller step, or integrator.allow_unstable: true)",
+                             number_text(*fixed));
+  }
+  const bool adaptive = choice.automatic && integrator.adapt;
+  const AdaptiveTimestepSettings adaptive_settings{.ceiling = choice.timestep};
+  for (auto& fact : step_facts(inputs, scales, choice, integrator.safety, adaptive, adaptive_settings)) {
+    facts.push_back(std::move(fact));
+  }
+  options.timestep = choice.timestep;
+  if (adaptive) options.adaptive = adaptive_settings;
+  options.threads = static_cast<int>(integrator.threads);
+  options.neighbour_skin = integrator.neighbour_skin;
+  if (!options.stiffness_rule) return;
+  // With `stiffness: auto` the same time scales at another k_n give the step and its facts
+  // there: the step follows k_n.
+  const auto inputs_at = [inputs](double stiffness) {
+    TimescaleInputs at = inputs;
+    at.contact_stiffness = stiffness;
+    return at;
+  };
+  options.timestep_for_stiffness = [inputs_at, safety = integrator.safety](double stiffness) {
+    return choose_timestep(model_timescales(inputs_at(stiffness)), std::nullopt, safety).timestep;
+  };
+  options.step_facts_for_stiffness = [inputs_at, safety = integrator.safety, adaptive,
+                                      adaptive_settings](double stiffness) {
+    const TimescaleInputs at = inputs_at(stiffness);
+    const std::vector<Timescale> at_stiffness = model_timescales(at);
+    return step_facts(at, at_stiffness, choose_timestep(at_stiffness, std::nullopt, safety), safety, adaptive,
+                      adaptive_settings);
+  };
+}
+
+// `compression`: the box shrinks from the initial state's volume fraction to volume_fraction.
+// Returns the box at its end.
+Vec3 plan_compression(const Settings& scene, const ParticleSystem& particles, const InitialState& initial,
+                      DemOptions& options) {
+  if (!scene.has("compression")) return initial.box_size;
+  const Settings& compression = scene.section("compression");
+  double solid = 0.0;
+  for (const double a : particles.radius) solid += (4.0 / 3.0) * std::numbers::pi * a * a * a;
+  const double start = solid / initial.box_size.prod();
+  const double end = scene.real("volume_fraction");
+  if (!(end > start)) {
+    scene.fail("volume_fraction", "a volume fraction above the initial state's " + number_text(start) +
+                                      " (the compression only compresses)",
+               number_text(end));
+  }
+  options.compression.emplace(initial.box_size, start, end, compression.real("rate"));
+  // With particles.count the scene check knew the start; a restart's is known only now.
+  if (!scene.section("particles").has("count")) {
+    const double end_strain = options.compression->end_strain();
+    const Settings& run = scene.section("run");
+    if (run.has("strain") && run.real("strain") < end_strain) {
+      run.fail("strain", "a run at least as long as the compression (to strain " + number_text(end_strain) + ")",
+               number_text(run.real("strain")));
+    }
+    check_observers_start_after(scene, end_strain,
+                                "the compression to volume_fraction " + number_text(end) + " ends there");
+  }
+  return options.compression->end_size();
+}
+
+// Periodic pair forces need a box wider than twice the largest reach (no pair through two images).
+void check_box_fits(const Settings& scene, const std::vector<std::unique_ptr<ForceTerm>>& terms,
+                    const ParticleSystem& particles, const InitialState& initial, const Vec3& final_box_size,
+                    double skin, double d_s) {
+  std::optional<double> reach;  // the largest gap a pair term acts at
+  for (const std::unique_ptr<ForceTerm>& term : terms) {
+    if (const std::optional<double> term_reach = term->pair_reach()) reach = std::max(reach.value_or(0.0), *term_reach);
+  }
+  if (!reach) return;
+  const double largest = 2.0 * *std::max_element(particles.radius.begin(), particles.radius.end());
+  const double needed = 2.0 * (largest + *reach + skin * d_s);
+  if (final_box_size.minCoeff() < needed) {
+    initial.box_owner->fail(initial.box_key,
+                            "a box at least " + number_text(needed) +
+                                " wide (twice the largest diameter plus the pair terms' reach and the neighbour "
+                                "skin) for periodic pair forces (use " + initial.box_remedy + ")",
+                            "smallest side " + number_text(final_box_size.minCoeff()) +
+                                (scene.has("compression") ? " (after the compression)" : ""));
+  }
+}
+
 }  // namespace
 
-std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
-  const Settings& particles_settings = scene.section("particles");
-  const Settings& flow = scene.section("flow");
-  const Settings& integrator = scene.section("integrator");
-  const Settings& forces = scene.section("forces");
-  const double shear_rate = flow.real("shear_rate");
+std::unique_ptr<DemModule> make_dem_module(const Settings& scene, const Registry& registry) {
+  const double shear_rate = scene.section("flow").real("shear_rate");
   const double viscosity = scene.section("fluid").real("viscosity");
 
   Facts facts;
-  InitialState initial = particles_settings.has("count")      ? packed_state(scene, particles_settings, facts)
-                         : particles_settings.has("explicit") ? explicit_state(scene, particles_settings, facts)
-                                                              : restart_state(particles_settings, facts);
+  InitialState initial = initial_state(scene, facts);
   const double d_s = smallest_diameter(initial.seeds);
-
-  // St = rho gdot d_s^2 / eta_f (docs/physics.md, "Units").
-  const double density = flow.has("stokes_number")
-                             ? flow.real("stokes_number") * viscosity / (shear_rate * d_s * d_s)
-                             : particles_settings.real("density");
+  const double density = particle_density(scene, d_s, shear_rate, viscosity);
   ParticleSystem particles = make_particles(initial.seeds, density);
   facts.emplace_back("density", number_text(density));
   if (shear_rate > 0.0) facts.emplace_back("stokes_number", number_text(density * shear_rate * d_s * d_s / viscosity));
 
-  std::vector<std::unique_ptr<ForceTerm>> terms;
+  ForceTermSetup setup{.particles = particles,
+                       .fluid_viscosity = viscosity,
+                       .shear_rate = shear_rate,
+                       .observers_warm_up = earliest_observer_warm_up(scene),
+                       .facts = facts};
+  std::vector<std::unique_ptr<ForceTerm>> terms = build_force_terms(scene.section("forces"), registry, setup);
+  continue_springs(terms, initial, scene.section("particles"), facts);
+
   TimescaleInputs scales_in;
   scales_in.smallest_mass = *std::min_element(particles.mass.begin(), particles.mass.end());
   scales_in.smallest_diameter = d_s;
   scales_in.shear_rate = shear_rate;
-  if (forces.has("contact")) {
-    const Settings& contact = forces.section("contact");
-    ContactParameters parameters;
-    parameters.stiffness = contact.is_auto("stiffness") ? contact.section("auto_stiffness").real("initial")
-                                                        : contact.real("stiffness");
-    parameters.damping = contact.real("damping");
-    if (contact.has("restitution")) parameters.damping_ratio = damping_ratio_of_restitution(contact.real("restitution"));
-    parameters.tangential_ratio = contact.real("tangential_ratio");
-    parameters.friction = contact.real("friction");
-    parameters.critical_load = contact.real("critical_load");
-    parameters.cap = contact.text("cap") == "reduced" ? FrictionCap::reduced : FrictionCap::full;
-    auto contact_term = std::make_unique<ContactForce>(parameters);
-    // A restart continues the springs of /final/contacts (a frictionless term keeps none).
-    try {
-      contact_term->restore_springs(initial.springs);
-    } catch (const std::invalid_argument& error) {
-      particles_settings.fail("from", "a consistent /final/contacts", error.what());
-    }
-    if (contact_term->frictional() && !initial.springs.empty()) {
-      facts.emplace_back("contact_history", std::to_string(initial.springs.size()) +
-                                                " tangential springs continued from " + particles_settings.text("from"));
-    }
-    terms.push_back(std::move(contact_term));
-    scales_in.contact_stiffness = parameters.stiffness;
-    scales_in.contact_damping = parameters.damping;
-    scales_in.contact_damping_ratio = parameters.damping_ratio;
-  }
-  if (forces.has("drag")) {
-    terms.push_back(std::make_unique<StokesDrag>(viscosity));
-    scales_in.drag_viscosity = viscosity;
-  }
-  double lubrication_reach = 0.0;  // the neighbour reach the lubrication term needs (0 without it)
-  if (forces.has("lubrication")) {
-    const Settings& lubrication = forces.section("lubrication");
-    LubricationParameters parameters;
-    parameters.model = lubrication.text("model") == "full" ? LubricationModel::full : LubricationModel::normal;
-    parameters.viscosity = viscosity;
-    parameters.gap_min = lubrication.real("gap_min");
-    parameters.gap_max = lubrication.real("gap_max");
-    if (!(parameters.gap_min < parameters.gap_max)) {
-      lubrication.fail("gap_min", "gap_min < gap_max (" + number_text(parameters.gap_max) + ")",
-                       number_text(parameters.gap_min));
-    }
-    const double largest_radius = *std::max_element(particles.radius.begin(), particles.radius.end());
-    auto term = std::make_unique<LubricationForce>(parameters, largest_radius);
-    lubrication_reach = *term->pair_reach();
-    terms.push_back(std::move(term));
-    // tau_v for every pair of the sizes present (species ranks are 0..K-1, one mass per size).
-    scales_in.lubrication = LubricationTimescaleInputs{viscosity, parameters.gap_min,
-                                                       parameters.model == LubricationModel::full};
-    std::vector<SphereSpecies> species;
-    for (std::size_t k = 0; k < particles.size(); ++k) {
-      if (particles.species[k] >= species.size()) species.resize(particles.species[k] + std::size_t{1});
-      species[particles.species[k]] = SphereSpecies{particles.radius[k], particles.mass[k]};
-    }
-    scales_in.species = std::move(species);
-  }
-
-  const std::vector<Timescale> scales = model_timescales(scales_in);
-  const std::optional<double> fixed =
-      integrator.is_auto("timestep") ? std::nullopt : std::optional<double>(integrator.real("timestep"));
-  const TimestepChoice choice = choose_timestep(scales, fixed, integrator.real("safety"));
-  if (!fixed && choice.stable_limit && choice.timestep > *choice.stable_limit * (1.0 + 1e-12)) {
-    integrator.fail("safety",
-                    "safety <= " + number_text(integrator.real("safety") * *choice.stable_limit / choice.timestep) +
-                        " (the auto step " + number_text(choice.timestep) + " would pass the stability limit " +
-                        number_text(*choice.stable_limit) + " set by the " + choice.stable_limit_scale + ")",
-                    number_text(integrator.real("safety")));
-  }
-  // A step written as the limit itself (e.g. 0.5 tau_v to six digits) is accepted: 1e-6 relative slack.
-  if (fixed && choice.stable_limit && *fixed > *choice.stable_limit * (1.0 + 1e-6) &&
-      !integrator.boolean("allow_unstable")) {
-    integrator.fail("timestep",
-                    "timestep <= " + number_text(*choice.stable_limit) + " (the stability limit set by the " +
-                        choice.stable_limit_scale + "; use auto, a smaller step, or integrator.allow_unstable: true)",
-                    number_text(*fixed));
-  }
-  const bool adaptive = choice.automatic && integrator.boolean("adapt");
-  const AdaptiveTimestepSettings adaptive_settings{.ceiling = choice.timestep};
-  // The facts of the step: the time scales, the step, its rule and its limit. With
-  // `stiffness: auto` they are written again at the k_n the rule holds (DemModule::facts).
-  const auto step_facts = [safety = integrator.real("safety"), adaptive, adaptive_settings](
-                              const TimescaleInputs& inputs, const std::vector<Timescale>& model_scales,
-                              const TimestepChoice& chosen) {
-    std::vector<std::pair<std::string, std::string>> out;
-    for (const Timescale& scale : model_scales) {
-      out.emplace_back(scale.key, number_text(scale.value) + " (" + scale.name + ")");
-    }
-    if (const std::optional<OverlapDamping> damping = overlap_damping(inputs)) {
-      // Said because nothing else shows it: at a fixed Stokes number a stiffer k_n makes the
-      // contacts bounce, and frictional flows then leave the overdamped limit.
-      out.emplace_back("contact_damping",
-                       "damping ratio " + number_text(damping->damping_ratio) + ", restitution " +
-                           number_text(damping->restitution) +
-                           " (two small spheres in overlap, damped by the lubrication at h_min, a contact dashpot "
-                           "and the drag, as the scene has them; below about 0.5 stiff frictional contacts bounce "
-                           "and the flow is not the overdamped one: docs/speed-accuracy.md, \"Inertia\")");
-    }
-    out.emplace_back("timestep", number_text(chosen.timestep));
-    out.emplace_back("timestep_rule",
-                     chosen.automatic ? "auto: safety " + number_text(safety) + " x " +
-                                            number_text(chosen.limiting_fraction) + " x the " + chosen.limiting_scale +
-                                            (adaptive ? "; adapting: halved while a particle moves more than " +
-                                                            number_text(adaptive_settings.target_step_fraction) +
-                                                            " of its diameter per step relative to the flow, down "
-                                                            "to 2^-" +
-                                                            std::to_string(adaptive_settings.max_halvings) +
-                                                            " of it"
-                                                      : "")
-                                      : "fixed");
-    if (chosen.stable_limit) {
-      out.emplace_back("timestep_limit", number_text(*chosen.stable_limit) + " (" + chosen.stable_limit_scale + ")");
-    }
-    return out;
-  };
-  for (auto& fact : step_facts(scales_in, scales, choice)) facts.push_back(std::move(fact));
+  scales_in.species = sphere_species(particles);
+  for (const std::unique_ptr<ForceTerm>& term : terms) term->describe_timescales(scales_in);
 
   DemOptions options;
-  if (forces.has("contact") && forces.section("contact").is_auto("stiffness")) {
-    const Settings& rule = forces.section("contact").section("auto_stiffness");
-    StiffnessRuleSettings settings;
-    settings.target_overlap = rule.real("overlap");
-    settings.statistic = rule.text("statistic") == "max" ? OverlapStatistic::max : OverlapStatistic::mean;
-    settings.initial_stiffness = rule.real("initial");
-    settings.window_strain = rule.real("window");
-    settings.until_strain = stiffness_settle_strain(scene);
-    settings.tolerance = rule.real("tolerance");
-    settings.smallest_stiffness = rule.real("smallest");
-    settings.largest_stiffness = rule.real("largest");
-    options.stiffness_rule = settings;
-    // The same time scales with the contact time of another k_n, and the auto step they give.
-    const auto inputs_at = [scales_in](double stiffness) {
-      TimescaleInputs inputs = scales_in;
-      inputs.contact_stiffness = stiffness;
-      return inputs;
-    };
-    options.timestep_for_stiffness = [inputs_at, safety = integrator.real("safety")](double stiffness) {
-      return choose_timestep(model_timescales(inputs_at(stiffness)), std::nullopt, safety).timestep;
-    };
-    options.step_facts_for_stiffness = [inputs_at, safety = integrator.real("safety"), step_facts](double stiffness) {
-      const TimescaleInputs inputs = inputs_at(stiffness);
-      const std::vector<Timescale> at_stiffness = model_timescales(inputs);
-      return step_facts(inputs, at_stiffness, choose_timestep(at_stiffness, std::nullopt, safety));
-    };
-  }
-  Vec3 final_box_size = initial.box_size;
-  if (scene.has("compression")) {
-    const Settings& compression = scene.section("compression");
-    double solid = 0.0;
-    for (const double a : particles.radius) solid += (4.0 / 3.0) * std::numbers::pi * a * a * a;
-    const double start = solid / initial.box_size.prod();
-    const double end = scene.real("volume_fraction");
-    if (!(end > start)) {
-      scene.fail("volume_fraction", "a volume fraction above the initial state's " + number_text(start) +
-                                        " (the compression only compresses)",
-                 number_text(end));
-    }
-    options.compression.emplace(initial.box_size, start, end, compression.real("rate"));
-    final_box_size = options.compression->end_size();
-    // With particles.count the scene check knew the start; a restart's is known only now.
-    if (!particles_settings.has("count")) {
-      const double end_strain = options.compression->end_strain();
-      const Settings& run = scene.section("run");
-      if (run.has("strain") && run.real("strain") < end_strain) {
-        run.fail("strain", "a run at least as long as the compression (to strain " + number_text(end_strain) + ")",
-                 number_text(run.real("strain")));
-      }
-      check_observers_start_after(scene, end_strain,
-                                  "the compression to volume_fraction " + number_text(end) + " ends there");
+  for (const std::unique_ptr<ForceTerm>& term : terms) {
+    if (const auto* adjustable = dynamic_cast<const AdjustableStiffness*>(term.get())) {
+      if (const std::optional<StiffnessRuleSettings> rule = adjustable->requested_rule()) options.stiffness_rule = rule;
     }
   }
-  options.timestep = choice.timestep;
-  if (adaptive) options.adaptive = adaptive_settings;
+  choose_step(scene.section("integrator"), scales_in, options, facts);
+  const Vec3 final_box_size = plan_compression(scene, particles, initial, options);
   options.fluid_viscosity = viscosity;
-  options.threads = static_cast<int>(integrator.integer("threads"));
-  options.neighbour_skin = integrator.real("neighbour_skin");
   options.facts = std::move(facts);
-  const bool has_pair_term = forces.has("contact") || forces.has("lubrication");
-  if (has_pair_term) {
-    const double largest = 2.0 * *std::max_element(particles.radius.begin(), particles.radius.end());
-    const double needed = 2.0 * (largest + lubrication_reach + options.neighbour_skin * d_s);
-    if (final_box_size.minCoeff() < needed) {
-      initial.box_owner->fail(initial.box_key,
-                              "a box at least " + number_text(needed) +
-                                  " wide (twice the largest diameter plus the lubrication reach and the neighbour "
-                                  "skin) for periodic pair forces (use " + initial.box_remedy + ")",
-                              "smallest side " + number_text(final_box_size.minCoeff()) +
-                                  (scene.has("compression") ? " (after the compression)" : ""));
-    }
-  }
+  check_box_fits(scene, terms, particles, initial, final_box_size, options.neighbour_skin, d_s);
   try {
     return std::make_unique<DemModule>(std::move(particles), LeesEdwardsBox(initial.box_size, shear_rate, initial.shear_offset),
                                        std::move(terms), std::move(options));
   } catch (const SimulationError& error) {
     scene.fail("particles", "an initial state within the blow-up bounds", error.what());
   }
+}
+
+std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
+  Registry registry;
+  register_builtin_force_terms(registry);
+  return make_dem_module(scene, registry);
 }
 
 }  // namespace thicket::physics

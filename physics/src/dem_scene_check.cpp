@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "thicket/physics/dem_scene.hpp"
+#include "thicket/physics/builtin_force_terms.hpp"
 #include "thicket/physics/compression_packer.hpp"
 #include "thicket/physics/species_mix.hpp"
 
@@ -228,18 +229,8 @@ void check_observers_start_after(const Settings& scene, double strain, const std
 }
 
 double stiffness_settle_strain(const Settings& scene) {
-  const Settings& contact = scene.section("forces").section("contact");
-  const Settings& rule = contact.section("auto_stiffness");
-  if (rule.has("until")) return rule.real("until");
-  const std::optional<double> earliest = earliest_observer_warm_up(scene);
-  // Without observers nothing averages: k_n may follow the flow for the whole run.
-  if (!earliest) return std::numeric_limits<double>::infinity();
-  if (!(*earliest > 0.0)) {
-    rule.fail("until", "a strain until which k_n adapts, or observers that all start after a warm-up "
-                       "(after: {strain: w > 0}), which then sets it",
-              "an observer without a warm-up");
-  }
-  return *earliest;
+  return auto_stiffness_until(scene.section("forces").section("contact").section("auto_stiffness"),
+                              earliest_observer_warm_up(scene));
 }
 
 void check_dem_scene(const Settings& scene) {

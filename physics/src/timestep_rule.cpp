@@ -78,6 +78,7 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
                           pair_name,
                       *shortest, 0.1, 0.5});
   }
+  scales.insert(scales.end(), inputs.term_scales.begin(), inputs.term_scales.end());
   if (scales.empty()) {
     const double flow_time = inputs.shear_rate > 0.0 ? 1.0 / inputs.shear_rate : 1.0;
     scales.push_back({inputs.shear_rate > 0.0 ? "flow_time" : "unit_time", inputs.shear_rate > 0.0 ? "flow time 1/gdot" : "unit time (no forces, no flow)", flow_time,

@@ -139,7 +139,7 @@ TEST(Registry, MakePhysicsWithoutAFactoryIsALogicError) {
 
 TEST(Registry, MakePhysicsCallsTheFactory) {
   Registry registry;
-  registry.set_physics([](const Settings& scene) { return std::make_unique<StillPhysics>(scene.has("x") ? 1 : 7); });
+  registry.set_physics([](const Settings& scene, const Registry&) { return std::make_unique<StillPhysics>(scene.has("x") ? 1 : 7); });
   EXPECT_EQ(registry.make_physics(Settings())->particle_count(), 7u);
 }
 

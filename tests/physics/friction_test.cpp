@@ -326,7 +326,7 @@ TEST(Friction, FrictionlessContactsKeepNoHistoryAndExertNoTorque) {
   TwoSpheres pair(0.5, 0.7, oblique, 0.01);
   set_motion(pair);
   ContactForce term(frictional(0.0));
-  term.restore_springs(std::vector<TangentialSpring>{{0, 1, Vec3(0.1, 0.0, 0.0)}});
+  (void)term.restore_tangential_springs(std::vector<TangentialSpring>{{0, 1, Vec3(0.1, 0.0, 0.0)}});
   for (int k = 0; k < 5; ++k) {
     const Contact& contact = pair.evaluate(term);
     EXPECT_EQ(contact.state, ContactState::frictionless);

@@ -2,6 +2,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -52,7 +53,40 @@ struct ParameterSpec {
   std::function<std::shared_ptr<const ParameterSchema>(const std::string&)> variant_schema;
   std::size_t min_items = 0;                       // for lists
   std::optional<std::size_t> max_items;
+
+  // Chained after declare(): `declare("gap_min", ParameterType::real, "...").defaults_to("1e-3")
+  // .greater_than(0.0).less_than(1.0)`. Each returns the spec it changed.
+  ParameterSpec& defaults_to(std::string yaml) &;
+  ParameterSpec&& defaults_to(std::string yaml) && { return std::move(defaults_to(std::move(yaml))); }
+  // Must be written in the scene (and so has no default).
+  ParameterSpec& is_required() &;
+  ParameterSpec&& is_required() && { return std::move(is_required()); }
+  ParameterSpec& greater_than(double min) &;
+  ParameterSpec&& greater_than(double min) && { return std::move(greater_than(min)); }
+  ParameterSpec& at_least(double min) &;
+  ParameterSpec&& at_least(double min) && { return std::move(at_least(min)); }
+  ParameterSpec& less_than(double max) &;
+  ParameterSpec&& less_than(double max) && { return std::move(less_than(max)); }
+  ParameterSpec& at_most(double max) &;
+  ParameterSpec&& at_most(double max) && { return std::move(at_most(max)); }
+  // For `choice`: the allowed words.
+  ParameterSpec& one_of(std::vector<std::string> words) &;
+  ParameterSpec&& one_of(std::vector<std::string> words) && { return std::move(one_of(std::move(words))); }
+  // For `section` and `section_list`: the schema of the map(s).
+  ParameterSpec& of(std::shared_ptr<const ParameterSchema> schema) &;
+  ParameterSpec&& of(std::shared_ptr<const ParameterSchema> schema) && { return std::move(of(std::move(schema))); }
+  // For lists: how many items.
+  ParameterSpec& with_items(std::size_t min, std::optional<std::size_t> max = std::nullopt) &;
+  ParameterSpec&& with_items(std::size_t min, std::optional<std::size_t> max = std::nullopt) && {
+    return std::move(with_items(min, max));
+  }
 };
+
+// The one way to declare a parameter (the framework, the physics, the observers and plugins all
+// use it): its name, type and one-line doc, then the chained properties above. A component
+// whose parameters fill a typed struct binds them with ParameterBinding (parameter_binding.hpp),
+// which takes each default from the struct.
+[[nodiscard]] ParameterSpec declare(std::string name, ParameterType type, std::string doc);
 
 // The declared parameters of one component (a force term, an observer, a scene section).
 class ParameterSchema {

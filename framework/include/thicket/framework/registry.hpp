@@ -21,8 +21,23 @@ struct ComponentInfo {
 };
 
 using ObserverFactory = std::function<std::unique_ptr<Observer>(const Settings& params)>;
-// Builds the physics module from the whole validated scene (and its seed).
-using PhysicsFactory = std::function<std::unique_ptr<PhysicsModule>(const Settings& scene)>;
+
+class Registry;
+// Builds the physics module from the whole validated scene (and its seed), with the registry
+// that holds the components it builds from (its force terms).
+using PhysicsFactory = std::function<std::unique_ptr<PhysicsModule>(const Settings& scene, const Registry& registry)>;
+
+// What builds a component of a kind the framework does not know (a force term: its interface
+// belongs to the physics library, thicket/physics/force_term_registry.hpp). The physics
+// derives its builder from this and gets it back with dynamic_cast; the framework only keeps
+// it with the component's name, doc and schema.
+class ComponentBuilder {
+ public:
+  virtual ~ComponentBuilder() = default;
+  ComponentBuilder() = default;
+  ComponentBuilder(const ComponentBuilder&) = delete;
+  ComponentBuilder& operator=(const ComponentBuilder&) = delete;
+};
 // Checks a validated scene for combinations its keys cannot see alone (a strain trigger
 // without flow, a packing denser than the generator can make); throws ConfigError.
 using SceneCheck = std::function<void(const Settings& scene)>;
@@ -33,7 +48,9 @@ class Registry {
  public:
   // Top-level scene keys declared by the physics module (particles, box, volume_fraction, ...).
   void add_scene_parameter(ParameterSpec spec);
-  void add_force_term(ComponentInfo info);
+  // A force term: its parameters (under forces.<name>) and what builds it (null: declared
+  // only, e.g. in a test of validation; a physics module then refuses to build a scene naming it).
+  void add_force_term(ComponentInfo info, std::shared_ptr<const ComponentBuilder> builder = nullptr);
   void add_observer(ComponentInfo info, ObserverFactory factory);
   void set_physics(PhysicsFactory factory);
   void add_scene_check(SceneCheck check);
@@ -41,7 +58,10 @@ class Registry {
   void add_scene_preset(ScenePreset preset);
 
   [[nodiscard]] const std::vector<ParameterSpec>& scene_parameters() const { return scene_parameters_; }
+  // In registration order: built-ins first, then each plugin's, in the order of `plugins:`.
   [[nodiscard]] const std::vector<ComponentInfo>& force_terms() const { return force_terms_; }
+  // The builder registered with the force term `name` (null if none, or no such term).
+  [[nodiscard]] const ComponentBuilder* force_term_builder(const std::string& name) const;
   [[nodiscard]] const std::vector<ScenePreset>& scene_presets() const { return scene_presets_; }
   [[nodiscard]] std::vector<ComponentInfo> observers() const;
   [[nodiscard]] bool has_observer(const std::string& type) const;
@@ -62,6 +82,7 @@ class Registry {
   };
   std::vector<ParameterSpec> scene_parameters_;
   std::vector<ComponentInfo> force_terms_;
+  std::map<std::string, std::shared_ptr<const ComponentBuilder>> force_term_builders_;
   std::map<std::string, ObserverEntry> observers_;
   PhysicsFactory physics_;
   std::vector<SceneCheck> scene_checks_;

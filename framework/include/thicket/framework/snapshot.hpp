@@ -2,6 +2,10 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include "thicket/framework/clock.hpp"
 #include "thicket/framework/linear_algebra.hpp"
@@ -39,7 +43,22 @@ struct StressParts {
   Mat3 stresslet = Mat3::Zero();
   Mat3 solvent = Mat3::Zero();
   Mat3 kinetic = Mat3::Zero();
-  [[nodiscard]] Mat3 total() const { return contact + lubrication + stresslet + solvent + kinetic; }
+  // The parts of the other force terms (plugins), each under its term's name, in the order
+  // the terms are summed (empty without such terms).
+  std::vector<std::pair<std::string, Mat3>> other_terms;
+
+  // The part of the other term `name`, added (zero) if it is not there yet.
+  [[nodiscard]] Mat3& other_term(std::string_view name) {
+    for (auto& [term, part] : other_terms) {
+      if (term == name) return part;
+    }
+    return other_terms.emplace_back(std::string(name), Mat3::Zero()).second;
+  }
+  [[nodiscard]] Mat3 total() const {
+    Mat3 sum = contact + lubrication + stresslet + solvent + kinetic;
+    for (const auto& [term, part] : other_terms) sum += part;
+    return sum;
+  }
 };
 
 // The periodic Lees-Edwards box: flow x, gradient y, vorticity z.

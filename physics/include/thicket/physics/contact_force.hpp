@@ -94,12 +94,17 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
   void read_checkpoint(const StateReader& state) override;
 
   // Continues the springs of an earlier run (read from its /final/contacts); a pair not in
-  // contact at the next evaluation drops its spring. Ignored when frictionless.
-  void restore_springs(std::span<const TangentialSpring> springs);
+  // contact at the next evaluation drops its spring. Ignored (false) when frictionless.
+  bool restore_tangential_springs(std::span<const TangentialSpring> springs) override;
+  // k_n, the dashpot and the springs' stiffness as the step rule needs them.
+  void describe_timescales(TimescaleInputs& inputs) const override;
 
   [[nodiscard]] double stiffness() const override { return parameters_.stiffness; }
   void set_stiffness(double stiffness) override;
   [[nodiscard]] OverlapSample overlap_sample(const ParticleSystem& particles) const override;
+  // `stiffness: auto`: the module runs this rule on the term's k_n.
+  void follow_rule(const StiffnessRuleSettings& rule) { rule_ = rule; }
+  [[nodiscard]] std::optional<StiffnessRuleSettings> requested_rule() const override { return rule_; }
 
   [[nodiscard]] const ContactParameters& parameters() const { return parameters_; }
   // The contacts of the last add_forces in pair order, for the particles it was given.
@@ -123,11 +128,12 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
   // The whole record of one kept contact.
   [[nodiscard]] Contact expand(const TouchingPair& touching, const ParticleSystem& particles) const;
   // Makes the per-pair springs match context.pairs: after a rebuild (or a restore) they are
-  // found again, by particle ids, in the springs release_pairs (or restore_springs) kept.
+  // found again, by particle ids, in the springs release_pairs (or restore_tangential_springs) kept.
   void attach_springs(const ForceContext& context, const ParticleSystem& particles);
 
   ContactParameters parameters_;
   double tangential_stiffness_;  // k_t
+  std::optional<StiffnessRuleSettings> rule_;
   // The contacts found by each thread at the last add_forces; thread order is pair order.
   std::vector<ThreadLocal<std::vector<TouchingPair>>> contacts_;
   // Per thread, the contact with the largest overlap relative to its smaller diameter, for the

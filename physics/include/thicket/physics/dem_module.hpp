@@ -12,6 +12,7 @@
 #include "thicket/physics/adaptive_timestep.hpp"
 #include "thicket/physics/blow_up_guard.hpp"
 #include "thicket/physics/force_term.hpp"
+#include "thicket/physics/integrator_parameters.hpp"
 #include "thicket/physics/lees_edwards_box.hpp"
 #include "thicket/physics/neighbour_list.hpp"
 #include "thicket/physics/pair_force_buffers.hpp"
@@ -25,10 +26,8 @@ namespace thicket::physics {
 struct DemOptions {
   double timestep = 1e-4;
   double fluid_viscosity = 1.0;  // eta_f, for the snapshot's stress units
-  // Verlet-list skin in units of the smallest diameter. 0.15 d_s: with the flow-relative
-  // rebuild rule a rebuild still comes only every few thousand steps in the reference scene,
-  // and the list is ~25% shorter than at 0.3 (docs/benchmarks.md).
-  double neighbour_skin = 0.15;
+  // Verlet-list skin in units of the smallest diameter (integrator.neighbour_skin).
+  double neighbour_skin = IntegratorParameters{}.neighbour_skin;
   // Threads of the pair loops and the per-particle updates (OpenMP). Results are bitwise the
   // same for the same count, and agree to round-off between counts.
   int threads = 1;

@@ -6,10 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "thicket/framework/parameter_binding.hpp"
 #include "thicket/framework/parameter_schema.hpp"
 #include "thicket/framework/registry.hpp"
 #include "thicket/framework/settings.hpp"
 #include "thicket/physics/dem_module.hpp"
+#include "thicket/physics/integrator_parameters.hpp"
 
 namespace thicket::physics {
 
@@ -20,8 +22,8 @@ namespace thicket::physics {
 // lubrication range and model, at values the speed-accuracy study measured
 // (docs/speed-accuracy.md, bench/accuracy/speed_accuracy_study.py).
 [[nodiscard]] ScenePreset dem_accuracy_preset();
-// The force terms: `contact` (stiffness, damping) and `drag` (no parameters).
-[[nodiscard]] std::vector<ComponentInfo> dem_force_terms();
+// The `integrator` section, bound to its struct (whose initialisers are the defaults).
+[[nodiscard]] ParameterBinding<IntegratorParameters> integrator_binding();
 
 // Combinations the schema cannot see alone (particles.count without volume_fraction, density
 // and stokes_number both given, explicit particles without a box or outside it, ...). Throws
@@ -42,9 +44,12 @@ void check_observers_start_after(const Settings& scene, double strain, const std
 [[nodiscard]] double stiffness_settle_strain(const Settings& scene);
 
 // Builds the module from a validated, checked scene: the particles (packing, explicit list or
-// a previous run's /final/), the force terms it names, the time step. What can only be known
-// now (an unreadable restart file, a fixed time step above the stability limit, a packing the
+// a previous run's /final/), the force terms it names (built through `registry`, which holds
+// the built-in terms and the plugins'), the time step. What can only be known now (an
+// unreadable restart file, a fixed time step above the stability limit, a packing the
 // generator cannot make) is a ConfigError at the key responsible.
+[[nodiscard]] std::unique_ptr<DemModule> make_dem_module(const Settings& scene, const Registry& registry);
+// The same with the built-in force terms only.
 [[nodiscard]] std::unique_ptr<DemModule> make_dem_module(const Settings& scene);
 
 }  // namespace thicket::physics

@@ -13,6 +13,7 @@
 #include "thicket/physics/neighbour_list.hpp"
 #include "thicket/physics/particle_system.hpp"
 #include "thicket/physics/tangential_spring.hpp"
+#include "thicket/physics/timestep_rule.hpp"
 
 namespace thicket::physics {
 
@@ -41,8 +42,9 @@ struct ForceContext {
   [[nodiscard]] PairFrame pair_frame() const { return frame ? *frame : PairFrame::wrapped(box); }
 };
 
-// One interaction of the model (contact, drag, lubrication), built only when the scene
-// names it. The module sums the terms in the order the scene lists them.
+// One interaction of the model (contact, drag, lubrication, or a plugin's), built only when the
+// scene names it (force_term_registry.hpp). The module sums the terms in the registry's order:
+// the built-ins contact, drag, lubrication, then the plugins' terms.
 class ForceTerm {
  public:
   virtual ~ForceTerm() = default;
@@ -101,6 +103,18 @@ class ForceTerm {
     (void)particles;
   }
   virtual void read_checkpoint(const StateReader& state) { (void)state; }
+  // What the term adds to the model's time scales (timestep_rule.hpp), from which the step is
+  // chosen: a built-in term sets its fields of `inputs`; any other term appends its own
+  // scales to inputs.term_scales (e.g. a repulsion's oscillation time), or nothing if it sets
+  // none (then its forces must be slow compared with the others' scales).
+  virtual void describe_timescales(TimescaleInputs& inputs) const { (void)inputs; }
+  // Continues the per-pair memory of an earlier run (particles.from's /final/contacts, the
+  // tangential springs); true if the term keeps such memory and took them. Throws
+  // std::invalid_argument for springs it cannot take.
+  virtual bool restore_tangential_springs(std::span<const TangentialSpring> springs) {
+    (void)springs;
+    return false;
+  }
   // Throws SimulationError if the last add_forces left something beyond its bound.
   virtual void check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const {
     (void)guard;

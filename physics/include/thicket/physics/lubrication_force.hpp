@@ -44,6 +44,11 @@ class LubricationForce final : public ForceTerm {
   [[nodiscard]] std::string_view name() const override { return "lubrication"; }
   [[nodiscard]] std::optional<double> pair_reach() const override { return reach_; }
   [[nodiscard]] std::optional<double> suspending_fluid_viscosity() const override { return parameters_.viscosity; }
+  // tau_v of every species pair (inputs.species), at h_min with the model's squeeze.
+  void describe_timescales(TimescaleInputs& inputs) const override {
+    inputs.lubrication = LubricationTimescaleInputs{parameters_.viscosity, parameters_.gap_min,
+                                                    parameters_.model == LubricationModel::full};
+  }
   void add_forces(const ForceContext& context, ParticleSystem& particles) override;
   // sigma^L = (1/V) sum_pairs sym(r_ij (x) F^L_i), the convention of ContactForce::add_stress.
   void add_stress(const ForceContext& context, const ParticleSystem& particles,

@@ -25,11 +25,11 @@ struct StiffnessRuleSettings {
   double target_overlap = 1e-3;  // of d_s
   OverlapStatistic statistic = OverlapStatistic::mean;
   double initial_stiffness = 1e5;
-  double window_strain = 0.05;  // the strain over which one measurement is averaged
+  double window_strain = 0.1;  // the strain over which one measurement is averaged
   // The last change is made on the step before the strain reaches `until`, so every step from
   // `until` on uses the final k_n (the observers average from there).
   double until_strain = 1.0;
-  double tolerance = 0.1;  // no change while |measured / target - 1| <= tolerance
+  double tolerance = 0.25;  // no change while |measured / target - 1| <= tolerance
   double smallest_stiffness = 1e2;
   double largest_stiffness = 1e12;
   // At most this factor per window: the hard-sphere scaling (overlap ~ 1/k_n) that the update
@@ -62,6 +62,8 @@ class AdjustableStiffness {
   virtual void set_stiffness(double stiffness) = 0;
   // The overlaps of the contacts of the last evaluation, for the particles it was given.
   [[nodiscard]] virtual OverlapSample overlap_sample(const ParticleSystem& particles) const = 0;
+  // The rule the scene asked this term's k_n to follow (`stiffness: auto`), if any.
+  [[nodiscard]] virtual std::optional<StiffnessRuleSettings> requested_rule() const { return std::nullopt; }
 };
 
 struct StiffnessChange {

@@ -20,6 +20,7 @@ class StokesDrag final : public ForceTerm {
   void add_stress(const ForceContext& context, const ParticleSystem& particles,
                   StressParts& stress) const override;
   [[nodiscard]] std::optional<double> suspending_fluid_viscosity() const override { return viscosity_; }
+  void describe_timescales(TimescaleInputs& inputs) const override { inputs.drag_viscosity = viscosity_; }
 
   [[nodiscard]] double viscosity() const { return viscosity_; }
 

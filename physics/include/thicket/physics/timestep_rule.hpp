@@ -39,6 +39,8 @@ struct TimescaleInputs {
   std::optional<LubricationTimescaleInputs> lubrication;  // when lubrication is on
   std::vector<SphereSpecies> species;       // every size present (needed with lubrication)
   double shear_rate = 0.0;
+  // The scales of other terms (plugins), each taken as it is.
+  std::vector<Timescale> term_scales;
 };
 
 // tau_v = m_eff / (normal lubrication resistance at h_min) for the pair of species (a_i, a_j):
@@ -56,6 +58,7 @@ struct TimescaleInputs {
 //     together on a pair in overlap:                   auto 0.1 of it, limit 0.5x (at dt = tau_v
 //     the speed-accuracy study's dense runs were stable but eta_s, Z and P(theta) were off by
 //     20-90%; at 0.5 tau_v they agreed with 0.1 tau_v: docs/speed-accuracy.md)
+//   the scales other terms give (term_scales), as they give them
 // With none of these (no forces) the flow time 1/gdot (or 1) with auto 1e-3 and no limit.
 [[nodiscard]] std::vector<Timescale> model_timescales(const TimescaleInputs& inputs);
 
