@@ -26,11 +26,15 @@ double damping_ratio_of_restitution(double restitution) {
 ContactForce::ContactForce(const ContactParameters& parameters)
     : parameters_(parameters), tangential_stiffness_(parameters.tangential_ratio * parameters.stiffness) {
   if (!(parameters.stiffness > 0.0) || !(parameters.damping >= 0.0) || !(parameters.damping_ratio >= 0.0) ||
-      !std::isfinite(parameters.damping_ratio)) {
-    throw std::invalid_argument("ContactForce: stiffness must be > 0, damping and damping_ratio >= 0");
+      !std::isfinite(parameters.damping_ratio) || !(parameters.damping_per_mass >= 0.0) ||
+      !std::isfinite(parameters.damping_per_mass)) {
+    throw std::invalid_argument(
+        "ContactForce: stiffness must be > 0, damping, damping_ratio and damping_per_mass >= 0 (the last two finite)");
   }
-  if (parameters.damping > 0.0 && parameters.damping_ratio > 0.0) {
-    throw std::invalid_argument("ContactForce: either a damping coefficient or a damping ratio, not both");
+  if ((parameters.damping > 0.0 ? 1 : 0) + (parameters.damping_ratio > 0.0 ? 1 : 0) +
+          (parameters.damping_per_mass > 0.0 ? 1 : 0) > 1) {
+    throw std::invalid_argument(
+        "ContactForce: at most one of a damping coefficient, a damping ratio and a damping per unit mass");
   }
   if (!(parameters.tangential_ratio > 0.0) || !std::isfinite(parameters.tangential_ratio) ||
       !(parameters.friction >= 0.0) || !std::isfinite(parameters.friction) || !(parameters.critical_load >= 0.0) ||
@@ -118,6 +122,8 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
   const double stiffness = parameters_.stiffness;
   const double damping = parameters_.damping;
   const double damping_ratio = parameters_.damping_ratio;
+  const double damping_per_mass = parameters_.damping_per_mass;
+  const bool per_pair_damping = damping_ratio > 0.0 || damping_per_mass > 0.0;
   const double* mass = particles.mass.data();
   // Locals, not members: the stores into force[] could alias members, and the compiler would
   // reload every member per pair.
@@ -149,9 +155,10 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
     const double overlap = touching_distance - distance;
     const Vec3 v_ij = frame.relative_velocity(velocity[pair.i], velocity[pair.j], pair.image);
     // The masses are read only for a per-pair dashpot.
-    const double pair_damping = damping_ratio > 0.0 ? pair_dashpot(damping, damping_ratio, stiffness,
-                                                                   reduced_mass(mass[pair.i], mass[pair.j]))
-                                                    : damping;
+    const double pair_damping =
+        per_pair_damping
+            ? pair_dashpot(damping, damping_ratio, damping_per_mass, stiffness, reduced_mass(mass[pair.i], mass[pair.j]))
+            : damping;
     const double normal_force =
         stiffness * overlap + pair_damping * (v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z());
 

@@ -216,6 +216,7 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
                                                         : contact.real("stiffness");
     parameters.damping = contact.real("damping");
     if (contact.has("restitution")) parameters.damping_ratio = damping_ratio_of_restitution(contact.real("restitution"));
+    if (contact.has("damping_per_mass")) parameters.damping_per_mass = contact.real("damping_per_mass");
     parameters.tangential_ratio = contact.real("tangential_ratio");
     parameters.friction = contact.real("friction");
     parameters.critical_load = contact.real("critical_load");
@@ -235,6 +236,7 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene) {
     scales_in.contact_stiffness = parameters.stiffness;
     scales_in.contact_damping = parameters.damping;
     scales_in.contact_damping_ratio = parameters.damping_ratio;
+    scales_in.contact_damping_per_mass = parameters.damping_per_mass;
   }
   if (forces.has("drag")) {
     terms.push_back(std::make_unique<StokesDrag>(viscosity));

@@ -168,6 +168,14 @@ void check_contact_stiffness(const Settings& scene) {
     contact.fail("restitution", "either damping (a coefficient) or restitution, not both",
                  "damping " + number_text(contact.real("damping")));
   }
+  if (contact.has("damping_per_mass") && contact.real("damping") > 0.0) {
+    contact.fail("damping_per_mass", "either damping (a coefficient) or damping_per_mass, not both",
+                 "damping " + number_text(contact.real("damping")));
+  }
+  if (contact.has("damping_per_mass") && contact.has("restitution")) {
+    contact.fail("damping_per_mass", "either restitution or damping_per_mass, not both",
+                 "restitution " + number_text(contact.real("restitution")));
+  }
   const bool automatic = contact.is_auto("stiffness");
   if (!automatic) {
     if (contact.has("auto_stiffness")) {

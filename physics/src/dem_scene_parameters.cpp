@@ -256,6 +256,11 @@ std::vector<ComponentInfo> dem_force_terms() {
                                    "(e = 0: critical damping), following k_n"),
                            0.0, inclusive),
                      1.0, exclusive));
+  contact->add(above(declare("damping_per_mass", ParameterType::real,
+                             "instead of damping: the normal dashpot per unit reduced mass, LAMMPS gran/hooke's "
+                             "gamma_n (units 1/time): each pair's gamma_n is this times its m_eff = "
+                             "m_i m_j/(m_i + m_j), so zeta = damping_per_mass sqrt(m_eff/k_n)/2"),
+                     0.0, inclusive));
   // Above 2/7 the tangential oscillation outpaces the normal one by sqrt(7 ratio / 2), which
   // the time-step rule does not see; at 1 it is 1.9 times faster, still well inside t_c/50.
   contact->add(below(above(declare("tangential_ratio", ParameterType::real,

@@ -32,12 +32,13 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
   if (inputs.contact_stiffness) {
     scales.push_back({"contact_time", "contact time t_c = pi sqrt(m_eff/k_n)",
                       std::numbers::pi * std::sqrt(m_eff / *inputs.contact_stiffness), 1.0 / 50.0, 1.0 / 10.0});
-    const double gamma =
-        pair_dashpot(inputs.contact_damping, inputs.contact_damping_ratio, *inputs.contact_stiffness, m_eff);
+    const double gamma = pair_dashpot(inputs.contact_damping, inputs.contact_damping_ratio,
+                                      inputs.contact_damping_per_mass, *inputs.contact_stiffness, m_eff);
     if (gamma > 0.0) {
       scales.push_back({"dashpot_time",
-                        inputs.contact_damping_ratio > 0.0 ? "dashpot time m_eff/gamma_n = sqrt(m_eff/k_n)/(2 zeta)"
-                                                           : "dashpot time m_eff/gamma_n",
+                        inputs.contact_damping_ratio > 0.0      ? "dashpot time m_eff/gamma_n = sqrt(m_eff/k_n)/(2 zeta)"
+                        : inputs.contact_damping_per_mass > 0.0 ? "dashpot time m_eff/gamma_n = 1/damping_per_mass"
+                                                                : "dashpot time m_eff/gamma_n",
                         m_eff / gamma, 0.1, 2.0});
     }
   }
@@ -53,14 +54,15 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
     // step reach 0.5/(rate) of both, about one velocity e-folding per step together, where a
     // critically damped dense suspension at k_n ~ 1e6 chattered (<theta^2> 58 against 1.6,
     // Z 4.2 against 5.3; docs/speed-accuracy.md, "The hard-sphere limit").
-    const bool dashpot = inputs.contact_stiffness && (inputs.contact_damping > 0.0 || inputs.contact_damping_ratio > 0.0);
+    const bool dashpot = inputs.contact_stiffness && (inputs.contact_damping > 0.0 || inputs.contact_damping_ratio > 0.0 ||
+                                                      inputs.contact_damping_per_mass > 0.0);
     for (std::size_t k = 0; k < inputs.species.size(); ++k) {
       for (std::size_t l = k; l < inputs.species.size(); ++l) {
         double tau = viscous_time(inputs.species[k], inputs.species[l], *inputs.lubrication);
         if (dashpot) {
           const double pair_mass = reduced_mass(inputs.species[k].mass, inputs.species[l].mass);
-          const double gamma =
-              pair_dashpot(inputs.contact_damping, inputs.contact_damping_ratio, *inputs.contact_stiffness, pair_mass);
+          const double gamma = pair_dashpot(inputs.contact_damping, inputs.contact_damping_ratio,
+                                            inputs.contact_damping_per_mass, *inputs.contact_stiffness, pair_mass);
           tau = 1.0 / (1.0 / tau + gamma / pair_mass);
         }
         if (!shortest || tau < *shortest) {
@@ -89,7 +91,8 @@ std::vector<Timescale> model_timescales(const TimescaleInputs& inputs) {
 std::optional<OverlapDamping> overlap_damping(const TimescaleInputs& inputs) {
   if (!inputs.contact_stiffness) return std::nullopt;
   const double m_eff = 0.5 * inputs.smallest_mass;
-  double gamma = pair_dashpot(inputs.contact_damping, inputs.contact_damping_ratio, *inputs.contact_stiffness, m_eff);
+  double gamma = pair_dashpot(inputs.contact_damping, inputs.contact_damping_ratio, inputs.contact_damping_per_mass,
+                              *inputs.contact_stiffness, m_eff);
   if (inputs.drag_viscosity) gamma += m_eff / drag_time(inputs);
   if (inputs.lubrication) {
     const SphereSpecies smallest{0.5 * inputs.smallest_diameter, inputs.smallest_mass};

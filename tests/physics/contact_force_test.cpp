@@ -89,35 +89,134 @@ TEST(ContactForce, UndampedCollisionIsElasticAndDashpotGivesTheLinearRestitution
   EXPECT_NEAR(damped.duration, contact_time / std::sqrt(1.0 - zeta * zeta), 2.0 * dt);
 }
 
+// A head-on collision of a sphere d = 1 with one of d_j (rho 1), from 1e-3 apart at 0.1 each,
+// until they separate, at dt = t_0/steps with t_0 = pi sqrt(m_eff/k_n) (the undamped contact
+// time of that pair). The restitution is the ratio of the relative speeds after and before.
+struct Rebound {
+  double restitution = 0.0;
+  double m_eff = 0.0;    // of the pair
+  double omega_dt = 0.0;  // sqrt(k_n/m_eff) dt = pi/steps
+};
+
+Rebound rebound(const ContactParameters& parameters, double d_j, double steps = 1000.0) {
+  std::vector<ParticleSeed> seeds{
+      ParticleSeed{0, 1.0, Vec3(4.0, 5, 5), Vec3(0.1, 0, 0), Vec3::Zero()},
+      ParticleSeed{1, d_j, Vec3(4.0 + 0.5 * (1.0 + d_j) + 1e-3, 5, 5), Vec3(-0.1, 0, 0), Vec3::Zero()}};
+  ParticleSystem particles = make_particles(seeds, 1.0);
+  Rebound result;
+  result.m_eff = particles.mass[0] * particles.mass[1] / (particles.mass[0] + particles.mass[1]);
+  result.omega_dt = std::numbers::pi / steps;
+  DemOptions options;
+  options.timestep = std::numbers::pi * std::sqrt(result.m_eff / parameters.stiffness) / steps;
+  DemModule module(std::move(particles), LeesEdwardsBox(Vec3(10, 10, 10), 0.0), contact_only(parameters), options);
+  bool touched = false;
+  for (int s = 0; s < 100000; ++s) {
+    module.advance(1);
+    const bool touching = !module.snapshot(Need::contacts).contacts.empty();
+    touched = touched || touching;
+    if (touched && !touching) break;
+  }
+  const std::vector<Vec3>& v = module.particles().velocity;
+  result.restitution = (v[1].x() - v[0].x()) / 0.2;
+  return result;
+}
+
+// e = exp(-pi zeta/sqrt(1 - zeta^2)) of a linear spring-dashpot, 0 from zeta = 1 on.
+double linear_restitution(double zeta) {
+  return zeta < 1.0 ? std::exp(-std::numbers::pi * zeta / std::sqrt(1.0 - zeta * zeta)) : 0.0;
+}
+
+// The tolerance of the measured e in the two tests below, at dt = t_0/1000. The force switches
+// on and off between steps, and the dashpot sees half-step velocities, so at the first and the
+// last step of the contact the dashpot acts over a whole step where it should over a fraction of
+// one: an error in e of O(gamma_n dt/m_eff) = O(2 zeta omega dt), first order in dt, of either
+// sign with the phase of the step grid (Verlet's own error is O((omega dt)^2), 1e-5 here).
+// Tolerance omega dt = pi/1000 = 3.1e-3 (zeta < 0.8); measured |error| <= 5.9e-4 (restitution)
+// and 7.1e-4 (damping per mass) over these cases at dt = t_0/1000, <= 2.2e-3 at t_0/250 and
+// <= 2.0e-4 at t_0/2000.
 TEST(ContactForce, ARestitutionGivesEveryPairThatRestitutionWhateverItsMassesAndStiffness) {
-  // gamma_n = 2 zeta sqrt(m_eff k_n) per pair, zeta from e: unequal spheres (d = 1 and 1.4, so
-  // m_eff = m_1 m_2/(m_1 + m_2) = 0.73 m_1) and two stiffnesses give the same e,
-  // measured as the ratio of the relative speeds after and before (1% as above).
-  for (const double e : {0.1, 0.5, 0.9}) {
-    for (const double k : {1e4, 1e6}) {
-      std::vector<ParticleSeed> seeds{ParticleSeed{0, 1.0, Vec3(4.0, 5, 5), Vec3(0.1, 0, 0), Vec3::Zero()},
-                                      ParticleSeed{1, 1.4, Vec3(4.0 + 1.2 + 1e-3, 5, 5), Vec3(-0.1, 0, 0), Vec3::Zero()}};
-      ParticleSystem particles = make_particles(seeds, 1.0);
-      const double m_eff = particles.mass[0] * particles.mass[1] / (particles.mass[0] + particles.mass[1]);
-      ContactParameters parameters;
-      parameters.stiffness = k;
-      parameters.damping_ratio = damping_ratio_of_restitution(e);
-      DemOptions options;
-      options.timestep = std::numbers::pi * std::sqrt(m_eff / k) / 1000.0;
-      DemModule module(std::move(particles), LeesEdwardsBox(Vec3(10, 10, 10), 0.0), contact_only(parameters), options);
-      bool touched = false;
-      for (int s = 0; s < 100000; ++s) {
-        module.advance(1);
-        const bool touching = !module.snapshot(Need::contacts).contacts.empty();
-        touched = touched || touching;
-        if (touched && !touching) break;
+  // gamma_n = 2 zeta sqrt(m_eff k_n) per pair, zeta from e: equal spheres (m_eff = m_1/2) and
+  // unequal ones (d = 1 and 1.4, m_2 = 2.744 m_1, so m_eff = 0.733 m_1) and two stiffnesses give
+  // the same e.
+  for (const double d_j : {1.0, 1.4}) {
+    for (const double e : {0.1, 0.5, 0.9}) {
+      for (const double k : {1e4, 1e6}) {
+        ContactParameters parameters;
+        parameters.stiffness = k;
+        parameters.damping_ratio = damping_ratio_of_restitution(e);
+        const Rebound measured = rebound(parameters, d_j);
+        EXPECT_NEAR(measured.restitution, e, measured.omega_dt) << "d_j " << d_j << ", e " << e << ", k_n " << k;
       }
-      const std::vector<Vec3>& v = module.particles().velocity;
-      EXPECT_NEAR((v[1].x() - v[0].x()) / 0.2, e, 1e-2) << "e " << e << ", k_n " << k;
     }
   }
   EXPECT_DOUBLE_EQ(damping_ratio_of_restitution(0.0), 1.0);  // critical: no rebound
   EXPECT_THROW((void)damping_ratio_of_restitution(1.0), std::invalid_argument);
+}
+
+TEST(ContactForce, ADampingPerMassGivesEachPairTheRestitutionOfItsOwnDampingRatio) {
+  // LAMMPS gran/hooke's gamma_n: gamma_n = g m_eff, so zeta = g sqrt(m_eff/k_n)/2 differs between
+  // pairs (the 1 : 1.4 pair's m_eff is 1.47 times the 1 : 1 pair's, its zeta 1.21 times) and
+  // with k_n; each pair rebounds with the e of its own zeta (tolerance: above).
+  for (const double k : {1e4, 1e6}) {
+    for (const double g : {40.0, 100.0, 250.0}) {
+      ContactParameters parameters;
+      parameters.stiffness = k;
+      parameters.damping_per_mass = g;
+      const Rebound equal = rebound(parameters, 1.0);
+      const Rebound unequal = rebound(parameters, 1.4);
+      for (const Rebound& measured : {equal, unequal}) {
+        const double zeta = g * std::sqrt(measured.m_eff / k) / 2.0;
+        ASSERT_LT(zeta, 0.8);
+        EXPECT_NEAR(measured.restitution, linear_restitution(zeta), measured.omega_dt)
+            << "m_eff " << measured.m_eff << ", k_n " << k << ", g " << g << ", zeta " << zeta;
+      }
+      // The heavier pair is the more damped at the same rate (at k_n = 1e4 by 0.05 to 0.2 in e,
+      // far beyond the tolerance).
+      EXPECT_LT(unequal.restitution, equal.restitution) << "k_n " << k << ", g " << g;
+    }
+  }
+  // Overdamped (zeta = 2.6 for the equal pair at k_n = 1e4): no rebound.
+  ContactParameters overdamped;
+  overdamped.damping_per_mass = 1000.0;
+  EXPECT_NEAR(rebound(overdamped, 1.0).restitution, 0.0, 1e-6);
+}
+
+TEST(ContactForce, ADampingPerMassIsThatRateTimesThePairsReducedMassAndTakesNoOtherDashpot) {
+  // One evaluation of an overlapping, approaching 1 : 1.4 pair: the same force as the coefficient
+  // gamma_n = g m_eff, and F_n = k_n delta + g m_eff (v_ij . n) by hand.
+  const std::vector<ParticleSeed> seeds{
+      ParticleSeed{0, 1.0, Vec3(4.0, 5, 5), Vec3(0.3, 0, 0), Vec3::Zero()},
+      ParticleSeed{1, 1.4, Vec3(4.0 + 1.19, 5, 5), Vec3(-0.2, 0, 0), Vec3::Zero()}};
+  const LeesEdwardsBox box(Vec3(10, 10, 10), 0.0);
+  const double g = 70.0;
+  const auto force_on_0 = [&](const ContactParameters& parameters) {
+    ParticleSystem particles = make_particles(seeds, 1.0);
+    NeighbourList list(0.0, 0.3);
+    list.build(particles.position, particles.radius, box);
+    ContactForce contact(parameters);
+    contact.add_forces(ForceContext{box, list.pairs(), 1e-4}, particles);
+    EXPECT_EQ(contact.contacts(particles).size(), 1u);
+    return std::pair{particles.force[0], particles.mass[0] * particles.mass[1] / (particles.mass[0] + particles.mass[1])};
+  };
+  ContactParameters per_mass;
+  per_mass.damping_per_mass = g;
+  const auto [force, m_eff] = force_on_0(per_mass);
+  ContactParameters coefficient;
+  coefficient.damping = g * m_eff;
+  const Vec3 same = force_on_0(coefficient).first;
+  for (int c = 0; c < 3; ++c) EXPECT_DOUBLE_EQ(force[c], same[c]);
+  EXPECT_NEAR(force.x(), -(stiffness * 0.01 + g * m_eff * 0.5), 1e-9);
+  EXPECT_EQ(force.y(), 0.0);
+
+  ContactParameters two = per_mass;
+  two.damping = 1.0;
+  EXPECT_THROW(ContactForce{two}, std::invalid_argument);
+  two = per_mass;
+  two.damping_ratio = 0.5;
+  EXPECT_THROW(ContactForce{two}, std::invalid_argument);
+  ContactParameters negative;
+  negative.damping_per_mass = -1.0;
+  EXPECT_THROW(ContactForce{negative}, std::invalid_argument);
 }
 
 TEST(ContactForce, NewtonsThirdLawHoldsExactlyAlsoForUnequalSpheresThroughTheImage) {

@@ -16,6 +16,7 @@
 #include "thicket/framework/memory_sink.hpp"
 #include "thicket/framework/scene.hpp"
 #include "thicket/physics/components.hpp"
+#include "thicket/physics/contact_force.hpp"
 #include "thicket/physics/compression_packer.hpp"
 
 #include "scene_fixture.hpp"
@@ -150,6 +151,72 @@ TEST_F(DemScene, ARestitutionIsADampingRatioAndNotBesideADampingCoefficient) {
   EXPECT_NEAR(module->timestep(), 0.1 * std::sqrt(std::numbers::pi / 12.0 / 1e4) / 2.0, 1e-15);
   EXPECT_EQ(error_key(base + "forces: {contact: {restitution: 0.5, damping: 3}}\n"), "forces.contact.restitution");
   EXPECT_EQ(error_key(base + "forces: {contact: {restitution: 1.0}}\n"), "forces.contact.restitution");
+}
+
+TEST_F(DemScene, ADampingPerMassIsLammpsGammaNAndNotBesideAnotherDashpot) {
+  const std::string base = run + "particles: {count: 50}\nvolume_fraction: 0.2\n";
+  const auto module = make_dem_module(scene(base + "forces: {contact: {stiffness: 1.0e4, damping_per_mass: 1000}}\n"));
+  std::string dashpot;
+  for (const auto& [key, value] : module->facts()) {
+    if (key == "dashpot_time") dashpot = value;
+  }
+  EXPECT_NE(dashpot.find("1/damping_per_mass"), std::string::npos) << dashpot;
+  // The dashpot time m_eff/(g m_eff) = 1/g = 1e-3 sets the step, 0.1 of it (t_c/50 is 3.2e-4).
+  EXPECT_NEAR(module->timestep(), 0.1 / 1000.0, 1e-15);
+  EXPECT_EQ(error_key(base + "forces: {contact: {damping_per_mass: 10, damping: 3}}\n"),
+            "forces.contact.damping_per_mass");
+  EXPECT_NE(last_message_.find("not both"), std::string::npos) << last_message_;
+  EXPECT_EQ(error_key(base + "forces: {contact: {damping_per_mass: 10, restitution: 0.5}}\n"),
+            "forces.contact.damping_per_mass");
+  EXPECT_NE(last_message_.find("not both"), std::string::npos) << last_message_;
+  EXPECT_EQ(error_key(base + "forces: {contact: {damping_per_mass: -1}}\n"), "forces.contact.damping_per_mass");
+  // A zero coefficient beside it is no second dashpot, as beside restitution.
+  EXPECT_EQ(error_key(base + "forces: {contact: {damping_per_mass: 10, damping: 0}}\n"), "");
+}
+
+TEST_F(DemScene, TwoExplicitSpheresReboundWithTheAskedRestitutionHoweverTheDashpotIsGiven) {
+  // A sphere d = 1 against one of d = 1.4 (rho 1), head on at 0.1 each. The dashpot of e = 0.5
+  // for this pair given the three ways: restitution; damping_per_mass g = 2 zeta sqrt(k_n/m_eff);
+  // damping gamma_n = 2 zeta sqrt(m_eff k_n), zeta = -ln e/sqrt(pi^2 + ln^2 e). dt = 2e-5 is
+  // about t_c/1000 of this pair, so e is within omega dt = 3.2e-3 (ContactForce's collision
+  // tests: the dashpot's first and last step, an O(zeta omega dt) error).
+  const double e = 0.5;
+  const double k = 1e4;
+  const double m_1 = std::numbers::pi / 6.0;
+  const double m_2 = m_1 * 1.4 * 1.4 * 1.4;
+  const double m_eff = m_1 * m_2 / (m_1 + m_2);
+  const double zeta = damping_ratio_of_restitution(e);
+  const double dt = 2e-5;
+  const double omega_dt = std::sqrt(k / m_eff) * dt;
+  const auto text = [](double value) {
+    std::ostringstream out;
+    out.precision(17);
+    out << value;
+    return out.str();
+  };
+  for (const std::string& dashpot : {"restitution: " + text(e),
+                                     "damping_per_mass: " + text(2.0 * zeta * std::sqrt(k / m_eff)),
+                                     "damping: " + text(2.0 * zeta * std::sqrt(m_eff * k))}) {
+    const auto module = make_dem_module(scene(run + R"(
+box: {size: [10, 10, 10]}
+flow: {shear_rate: 0}
+particles:
+  explicit:
+    - {position: [4, 5, 5], diameter: 1, velocity: [0.1, 0, 0]}
+    - {position: [5.201, 5, 5], diameter: 1.4, velocity: [-0.1, 0, 0]}
+integrator: {timestep: )" + text(dt) + "}\nforces: {contact: {stiffness: " + text(k) + ", " + dashpot + "}}\n"));
+    bool touched = false;
+    for (int s = 0; s < 100000; ++s) {
+      module->advance(1);
+      const bool touching = !module->snapshot(Need::contacts).contacts.empty();
+      touched = touched || touching;
+      if (touched && !touching) break;
+    }
+    ASSERT_TRUE(touched) << dashpot;
+    const std::vector<Vec3>& v = module->particles().velocity;
+    const double measured = (v[1].x() - v[0].x()) / 0.2;
+    EXPECT_NEAR(measured, e, omega_dt) << dashpot;
+  }
 }
 
 TEST_F(DemScene, CompressionPacksAtItsStartAndEndsAtTheVolumeFraction) {

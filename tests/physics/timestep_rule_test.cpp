@@ -160,6 +160,32 @@ TEST(TimestepRule, WithAContactDashpotThePairsViscousTimeHoldsTheSumOfBothDampin
   const double small = viscous_time(inputs.species[0], inputs.species[0], *inputs.lubrication);
   const double reduced = 0.5 * mass_of(0.5);
   EXPECT_NEAR(lubrication_time(model_timescales(inputs)).value, reduced / (reduced / small + 3.0), 1e-15);
+
+  // A damping per unit mass adds its rate g to every pair's lubrication rate: the pair with the
+  // shortest tau_v (here the small pair) stays the shortest, 1/(1/tau_v + g).
+  inputs.contact_damping = 0.0;
+  inputs.contact_damping_per_mass = 2000.0;
+  const Timescale per_mass = lubrication_time(model_timescales(inputs));
+  EXPECT_NEAR(per_mass.value, 1.0 / (1.0 / small + 2000.0), 1e-12 * per_mass.value);
+  EXPECT_NE(per_mass.name.find("contact dashpot"), std::string::npos) << per_mass.name;
+}
+
+TEST(TimestepRule, ADampingPerMassGivesEveryPairTheDashpotTimeOneOverItsRate) {
+  TimescaleInputs inputs;
+  inputs.smallest_mass = std::numbers::pi / 6.0;
+  inputs.smallest_diameter = 1.0;
+  inputs.contact_stiffness = 1e4;
+  inputs.contact_damping_per_mass = 1000.0;
+  const std::vector<Timescale> scales = model_timescales(inputs);
+  const auto dashpot = std::find_if(scales.begin(), scales.end(),
+                                    [](const Timescale& scale) { return scale.key == "dashpot_time"; });
+  ASSERT_NE(dashpot, scales.end());
+  EXPECT_NEAR(dashpot->value, 1e-3, 1e-18);
+  EXPECT_NE(dashpot->name.find("1/damping_per_mass"), std::string::npos) << dashpot->name;
+  // 0.1 x 1e-3 is below t_c/50 = pi sqrt(pi/12/1e4)/50 = 3.2e-4, and sets the step.
+  const TimestepChoice choice = choose_timestep(scales, std::nullopt, 1.0);
+  EXPECT_NEAR(choice.timestep, 1e-4, 1e-19);
+  EXPECT_EQ(choice.limiting_scale, dashpot->name);
 }
 
 TEST(TimestepRule, LubricationWithoutTheSpeciesIsAProgrammingError) {
@@ -212,6 +238,20 @@ TEST(OverlapDamping, ADashpotOfRestitutionEGivesEBackAndDragAddsItsRate) {
   EXPECT_NEAR(with_drag->damping_ratio - dashpot->damping_ratio, 0.023025, 1e-5);
   inputs.contact_stiffness.reset();
   EXPECT_FALSE(overlap_damping(inputs).has_value());
+}
+
+TEST(OverlapDamping, ADampingPerMassGivesZetaGRootMeffOverKOverTwo) {
+  TimescaleInputs inputs;
+  inputs.smallest_mass = 0.04 * std::numbers::pi / 6.0;
+  inputs.smallest_diameter = 1.0;
+  inputs.contact_stiffness = 1e6;
+  // g = 4000: zeta = 4000 sqrt(0.0104720/1e6)/2 = 4000/(2 x 9772.05) = 0.204665,
+  // e = exp(-pi 0.204665/sqrt(1 - 0.204665^2)) = 0.51847.
+  inputs.contact_damping_per_mass = 4000.0;
+  const auto dashpot = overlap_damping(inputs);
+  ASSERT_TRUE(dashpot.has_value());
+  EXPECT_NEAR(dashpot->damping_ratio, 0.204665, 1e-6);
+  EXPECT_NEAR(dashpot->restitution, 0.51847, 1e-5);
 }
 
 }  // namespace

@@ -25,6 +25,9 @@ struct ContactParameters {
   // gamma_n = 2 zeta sqrt(m_eff k_n), m_eff = m_i m_j/(m_i + m_j), so that a pair's restitution
   // e = exp(-pi zeta/sqrt(1 - zeta^2)) stays what it is whatever k_n (0: no such dashpot).
   double damping_ratio = 0.0;
+  // Instead of either: the dashpot per unit reduced mass g (1/time), gamma_n = g m_eff of each
+  // pair, LAMMPS gran/hooke's gamma_n (0: no such dashpot).
+  double damping_per_mass = 0.0;
   // k_t / k_n. 2/7 gives the tangential oscillation of two solid spheres the frequency of the
   // normal one (Silbert et al. 2001), so the contact time sets the time step for both.
   double tangential_ratio = 2.0 / 7.0;

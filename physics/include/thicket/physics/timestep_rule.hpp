@@ -35,6 +35,7 @@ struct TimescaleInputs {
   std::optional<double> contact_stiffness;  // k_n, when the contact term is on
   double contact_damping = 0.0;             // gamma_n
   double contact_damping_ratio = 0.0;       // zeta of a per-pair dashpot 2 zeta sqrt(m_eff k_n)
+  double contact_damping_per_mass = 0.0;    // g of a per-pair dashpot g m_eff (1/time)
   std::optional<double> drag_viscosity;     // eta_f, when drag is on
   std::optional<LubricationTimescaleInputs> lubrication;  // when lubrication is on
   std::vector<SphereSpecies> species;       // every size present (needed with lubrication)
@@ -49,7 +50,8 @@ struct TimescaleInputs {
 // docs/physics.md, "Time step" (m_eff = m_s/2, two small spheres):
 //   contact time t_c = pi sqrt(m_eff/k_n):            auto t_c/50,    limit t_c/10
 //   dashpot time m_eff/gamma_n (if gamma_n > 0):       auto 0.1 of it, limit 2x (critical damping)
-//     (with a damping ratio zeta, gamma_n = 2 zeta sqrt(m_eff k_n): m_eff/gamma_n = sqrt(m_eff/k_n)/(2 zeta))
+//     (with a damping ratio zeta, gamma_n = 2 zeta sqrt(m_eff k_n): m_eff/gamma_n = sqrt(m_eff/k_n)/(2 zeta);
+//     with a damping per unit mass g, gamma_n = g m_eff: m_eff/gamma_n = 1/g for every pair)
 //   drag time tau_drag = m_s/(3 pi eta_f d_s):         auto 0.1 of it, limit 2x
 //   viscous time tau_v (with lubrication), the smallest viscous_time over the species pairs,
 //     with a contact dashpot m_eff/(resistance at h_min + gamma_n of the pair), the two acting
