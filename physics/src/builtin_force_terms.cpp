@@ -57,6 +57,11 @@ ParameterBinding<ContactTermParameters> contact_binding() {
                         "(e = 0: critical damping), following k_n")
       .at_least(0.0)
       .less_than(1.0);
+  contact.real_if_given(&P::damping_per_mass, "damping_per_mass",
+                        "instead of damping: the normal dashpot per unit reduced mass, LAMMPS gran/hooke's "
+                        "gamma_n (units 1/time): each pair's gamma_n is this times its m_eff = "
+                        "m_i m_j/(m_i + m_j), so zeta = damping_per_mass sqrt(m_eff/k_n)/2")
+      .at_least(0.0);
   // Above 2/7 the tangential oscillation outpaces the normal one by sqrt(7 ratio / 2), which
   // the time-step rule does not see; at 1 it is 1.9 times faster, still well inside t_c/50.
   contact.real(&P::tangential_ratio, "tangential_ratio",

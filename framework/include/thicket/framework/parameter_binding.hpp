@@ -107,6 +107,12 @@ class ParameterBinding {
     return bind(declare(std::move(key), ParameterType::real, std::move(doc)),
                 [member](const Settings& s, const std::string& k, Values& v) { v.*member = s.real(k); });
   }
+  // A key without a default into a plain number: absent, the member keeps the struct's value
+  // (for a value that means "not given", e.g. a dashpot of 0).
+  ParameterSpec& real_if_given(double Values::*member, std::string key, std::string doc) {
+    return bind(declare(std::move(key), ParameterType::real, std::move(doc)),
+                [member](const Settings& s, const std::string& k, Values& v) { v.*member = s.real(k); });
+  }
   // A nested section bound to its own struct: absent (no default), the member stays empty.
   template <class Part>
   ParameterSpec& section(std::optional<Part> Values::*member, const ParameterBinding<Part>& part, std::string key,
