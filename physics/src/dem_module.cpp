@@ -284,6 +284,15 @@ void DemModule::write_state(Sink& group) const {
   }
 }
 
+std::string DemModule::not_resumable_because() const {
+  for (const auto& term : terms_) {
+    if (!term->resumable()) {
+      return "the force term '" + std::string(term->name()) + "' keeps no checkpoints (ForceTerm::resumable)";
+    }
+  }
+  return {};
+}
+
 std::vector<std::pair<std::string, double>> DemModule::figures() const {
   std::vector<std::pair<std::string, double>> figures;
   if (adjustable_) figures.emplace_back("contact_stiffness", adjustable_->stiffness());

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# The plugin workflow of docs/writing-an-observer.md, end to end: install thicket to a
-# temporary prefix, build observers/examples out of tree against the installed package, run a
-# scene that loads the plugin, and check the plugin's series in the output file.
+# The plugin workflows of docs/writing-an-observer.md and docs/writing-a-force.md, end to end:
+# install thicket to a temporary prefix, build observers/examples and physics/examples out of
+# tree against the installed package, run scenes that load the plugins, and check what they
+# wrote in the output files.
 #
 # Usage: plugin_out_of_tree.sh BUILD_DIR SOURCE_DIR
 # Environment: CMAKE (default cmake), CMAKE_GENERATOR (default Ninja), CXX (the compiler
@@ -93,4 +94,58 @@ with h5py.File(sys.argv[1], "r") as f:
     assert status == "complete", f"status is {status!r}"
 print("mean_speed:", speeds)
 CHECK
-echo "plugin_out_of_tree: OK ($(cat "$work/check.log" | tail -1))"
+
+# The force plugin (physics/examples): the screened repulsion of Mari et al. 2014 with the
+# critical load model, in a short sheared run.
+force_configure=("$cmake" -S "$source_dir/physics/examples" -B "$work/force-build"
+                 -G "${CMAKE_GENERATOR:-Ninja}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix")
+if [[ -n "${CXX:-}" ]]; then
+  force_configure+=(-DCMAKE_CXX_COMPILER="$CXX")
+fi
+step configure-force "${force_configure[@]}"
+step build-force "$cmake" --build "$work/force-build"
+force_plugin=$work/force-build/example_repulsion.so
+if [[ ! -f "$force_plugin" ]]; then
+  echo "FAILED: building the force example did not produce $force_plugin" >&2
+  exit 1
+fi
+cat >"$work/force-scene.yaml" <<SCENE
+seed: 4
+particles: {count: 200, diameters: [1, 1.4]}
+volume_fraction: 0.45
+flow: {shear_rate: 1, stokes_number: 0.1}
+forces:
+  contact: {stiffness: 1e4, friction: 0.5, critical_load: 0.5}
+  drag: {}
+  repulsion: {force: 0.5, screening_length: 0.02}
+run: {strain: 0.3}
+plugins: [$force_plugin]
+observers:
+  - {type: rheology, every: {strain: 0.02}, after: {strain: 0.1}}
+  - {type: mobilization, every: {strain: 0.05}, after: {strain: 0.1}}
+SCENE
+(cd "$work" && step list-force "$prefix/bin/thicket" list --plugin "$force_plugin")
+grep -q "screening_length" "$work/list-force.log" || { echo "FAILED: thicket list does not show the force plugin's keys" >&2; cat "$work/list-force.log" >&2; exit 1; }
+(cd "$work" && step run-force "$prefix/bin/thicket" run force-scene.yaml -o force.h5 --quiet)
+
+step check-force "$python" - "$work/force.h5" <<'CHECK'
+import sys
+
+import h5py
+import numpy as np
+
+with h5py.File(sys.argv[1], "r") as f:
+    assert f.attrs["status"] == "complete", f"status is {f.attrs['status']!r}"
+    rheology = f["/observers/rheology"]
+    # The repulsion's own stress part, repulsive: a positive pressure -trace/3 (stress < 0 on the diagonal).
+    part = rheology["stress_repulsion"][()]
+    assert part.shape[0] > 0 and part.shape[1] == 6, part.shape
+    assert np.all(np.isfinite(part)), part
+    assert np.all(part[:, 0] + part[:, 1] + part[:, 2] < 0), part[:, :3]
+    assert "eta_s_repulsion" in rheology, list(rheology)
+    scene = f["/scene"][()]
+    text = scene.decode() if isinstance(scene, bytes) else str(scene)
+    assert "repulsion" in text and "screening_length: 0.02" in text, text[:400]
+print("repulsion pressure:", -(part[:, 0] + part[:, 1] + part[:, 2]).mean() / 3)
+CHECK
+echo "plugin_out_of_tree: OK ($(cat "$work/check.log" | tail -1); $(cat "$work/check-force.log" | tail -1))"

@@ -3,10 +3,13 @@
 // F = F_R exp(-h/lambda) (Mari et al. 2014), its time scale and its stress.
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include <gtest/gtest.h>
 
+#include "thicket/framework/parameter_binding.hpp"
 #include "thicket/framework/plugin_loader.hpp"
 #include "thicket/physics/dem_scene.hpp"
 #include "thicket/physics/force_term_registry.hpp"
@@ -89,6 +92,59 @@ TEST_F(ForcePlugin, ItsTimeScaleSetsTheAutomaticStep) {
 TEST_F(ForcePlugin, ItsParametersAreValidatedAtTheirKeys) {
   EXPECT_EQ(error_key(two_spheres(0.1, 1.0, "repulsion: {force: -1}")), "forces.repulsion.force");
   EXPECT_EQ(error_key(two_spheres(0.1, 1.0, "repulsion: {screening: 1}")), "forces.repulsion.screening");
+}
+
+// A one-body force (no neighbours): a uniform body force F = m g along x, registered in
+// process exactly as a plugin registers its term.
+class BodyForce final : public ForceTerm {
+ public:
+  explicit BodyForce(double acceleration) : acceleration_(acceleration) {}
+  [[nodiscard]] std::string_view name() const override { return "body_force"; }
+  [[nodiscard]] std::optional<double> pair_reach() const override { return std::nullopt; }
+  void add_forces(const ForceContext&, ParticleSystem& particles) override {
+    for (std::size_t k = 0; k < particles.size(); ++k) particles.force[k].x() += particles.mass[k] * acceleration_;
+  }
+  void add_stress(const ForceContext&, const ParticleSystem&, StressParts&) const override {}
+
+ private:
+  double acceleration_;
+};
+
+struct BodyForceParameters {
+  double acceleration = 0.5;
+};
+
+class OneBodyTerm : public SceneFixture {
+ protected:
+  OneBodyTerm() {
+    ParameterBinding<BodyForceParameters> binding("body_force", "m g along x");
+    binding.real(&BodyForceParameters::acceleration, "acceleration", "g");
+    add_force_term(registry_, {"body_force", "m g along x", binding.schema()},
+                   [binding](const Settings& parameters, ForceTermSetup&) {
+                     return std::make_unique<BodyForce>(binding.read(parameters).acceleration);
+                   });
+  }
+};
+
+TEST_F(OneBodyTerm, IsBuiltThroughTheRegistryWithItsDefaultAndNeedsNoNeighbours) {
+  const std::string spheres =
+      "box: {size: [10, 10, 10]}\nflow: {shear_rate: 0}\nrun: {steps: 1}\nparticles:\n  explicit:\n"
+      "    - {position: [3, 5, 5], diameter: 1}\n    - {position: [6, 5, 5], diameter: 1.4}\n";
+  auto module = make_dem_module(scene(spheres + "forces: {body_force: {}}\n"), registry_);
+  EXPECT_EQ(module->neighbour_list(), nullptr);  // no pair term: no list
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_DOUBLE_EQ(module->particles().force[k].x(), 0.5 * module->particles().mass[k]);  // the struct's default
+  }
+  auto stronger = make_dem_module(scene(spheres + "forces: {body_force: {acceleration: 2}, drag: {}}\n"), registry_);
+  // With drag at rest in no flow the only force is m g (drag is zero for v = 0).
+  EXPECT_DOUBLE_EQ(stronger->particles().force[1].x(), 2.0 * stronger->particles().mass[1]);
+  // A term that keeps no checkpoints (the default) says so: the run then writes none.
+  EXPECT_NE(stronger->not_resumable_because().find("'body_force' keeps no checkpoints"), std::string::npos);
+}
+
+TEST_F(ForcePlugin, ATermWithoutMemoryLetsTheRunKeepCheckpoints) {
+  auto module = make_dem_module(scene(two_spheres(0.1)), registry_);
+  EXPECT_EQ(module->not_resumable_because(), "");
 }
 
 TEST(ForceTermRegistry, ATermDeclaredWithoutAFactoryIsRefusedWhereTheSceneNamesIt) {

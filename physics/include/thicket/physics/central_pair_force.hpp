@@ -21,6 +21,8 @@ class CentralPairForce : public ForceTerm {
   [[nodiscard]] virtual double magnitude(double gap, double radius_i, double radius_j) const = 0;
 
   [[nodiscard]] std::optional<double> pair_reach() const final { return reach_; }
+  // The force follows from the positions alone: nothing to carry from one step to the next.
+  [[nodiscard]] bool resumable() const final { return true; }
   // F_i = -f n and F_j = +f n, n = r_ij/|r_ij| from i to j; no torque.
   void add_forces(const ForceContext& context, ParticleSystem& particles) final;
   // (1/V) sum_pairs sym(r_ij (x) F_i), the convention of the contact term, into the stress

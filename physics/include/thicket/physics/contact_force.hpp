@@ -93,6 +93,7 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
   void check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const override;
   void release_pairs(const ForceContext& context, const ParticleSystem& particles) override;
   [[nodiscard]] std::vector<TangentialSpring> tangential_springs(const ParticleSystem& particles) const override;
+  [[nodiscard]] bool resumable() const override { return true; }
   void write_checkpoint(Sink& state, const ParticleSystem& particles) const override;
   void read_checkpoint(const StateReader& state) override;
 

@@ -68,7 +68,8 @@ class DemModule final : public PhysicsModule {
   void write_state(Sink& group) const override;
   [[nodiscard]] std::vector<std::pair<std::string, std::string>> facts() const override;
   [[nodiscard]] std::vector<std::pair<std::string, double>> figures() const override;
-  [[nodiscard]] std::string not_resumable_because() const override { return {}; }
+  // Empty unless a force term keeps no checkpoints (ForceTerm::resumable).
+  [[nodiscard]] std::string not_resumable_because() const override;
   // Every particle array in its order (positions unwrapped, velocities after the last full
   // step, the forces of the last evaluation: those of the half-step velocities), the box, the
   // neighbour list, each term's memory, the step and its adaptive and stiffness state.

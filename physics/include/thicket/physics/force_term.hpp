@@ -97,7 +97,10 @@ class ForceTerm {
   }
   // Checkpoints: the term's memory from one step to the next (the contact term: its stiffness,
   // which a rule may have changed, and its springs), so that a resumed run's next add_forces is
-  // the uninterrupted run's. A term without memory writes nothing.
+  // the uninterrupted run's. A term without memory writes nothing, and says so with
+  // resumable(): a term that does not (a plugin's, by default) makes the module keep no
+  // checkpoints, rather than resume a run that would then differ from the uninterrupted one.
+  [[nodiscard]] virtual bool resumable() const { return false; }
   virtual void write_checkpoint(Sink& state, const ParticleSystem& particles) const {
     (void)state;
     (void)particles;

@@ -50,6 +50,8 @@ class LubricationForce final : public ForceTerm {
                                                     parameters_.model == LubricationModel::full};
   }
   void add_forces(const ForceContext& context, ParticleSystem& particles) override;
+  // No memory between steps (the pairs of an evaluation are found anew at the next).
+  [[nodiscard]] bool resumable() const override { return true; }
   // sigma^L = (1/V) sum_pairs sym(r_ij (x) F^L_i), the convention of ContactForce::add_stress.
   void add_stress(const ForceContext& context, const ParticleSystem& particles,
                   StressParts& stress) const override;

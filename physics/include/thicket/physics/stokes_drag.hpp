@@ -17,6 +17,8 @@ class StokesDrag final : public ForceTerm {
   [[nodiscard]] std::string_view name() const override { return "drag"; }
   [[nodiscard]] std::optional<double> pair_reach() const override { return std::nullopt; }
   void add_forces(const ForceContext& context, ParticleSystem& particles) override;
+  // No memory between steps (the pairs of an evaluation are found anew at the next).
+  [[nodiscard]] bool resumable() const override { return true; }
   void add_stress(const ForceContext& context, const ParticleSystem& particles,
                   StressParts& stress) const override;
   [[nodiscard]] std::optional<double> suspending_fluid_viscosity() const override { return viscosity_; }
