@@ -184,10 +184,12 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
 Vec3 ContactForce::apply_friction(const ForceContext& context, const ParticleSystem& particles, std::size_t slot,
                                   std::uint32_t i, std::uint32_t j, const Vec3& n, const Vec3& v_ij,
                                   double normal_force, Vec3* torque, ContactState& state) {
+  // The law (thicket/framework/friction_law.hpp) is the one observers measure against.
+  const FrictionLaw law = parameters_.friction_law();
   // |F_n| includes the dashpot, as LAMMPS gran/hooke/history takes it for the Coulomb bound.
   const double load = std::abs(normal_force);
   // Critical load model: below (or at) F_CLM the contact is frictionless and forgets its spring.
-  if (!(load > parameters_.critical_load)) {
+  if (!law.active(load)) {
     if (spring_held_[slot]) {
       spring_held_[slot] = 0;
       stretch_[slot] = Vec3::Zero();
@@ -244,8 +246,7 @@ Vec3 ContactForce::apply_friction(const ForceContext& context, const ParticleSys
   double ty = -k_t * sy;
   double tz = -k_t * sz;
   // (4) Coulomb: on the cone the contact slides, and the spring is shortened to match.
-  const double bound = parameters_.friction *
-                       (parameters_.cap == FrictionCap::reduced ? load - parameters_.critical_load : load);
+  const double bound = law.bound(load);
   const double magnitude_sq = tx * tx + ty * ty + tz * tz;
   if (magnitude_sq > bound * bound) {
     const double scale = bound / std::sqrt(magnitude_sq);

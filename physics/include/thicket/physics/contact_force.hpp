@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "thicket/framework/friction_law.hpp"
 #include "thicket/physics/contact_history.hpp"
 #include "thicket/physics/force_term.hpp"
 #include "thicket/physics/pair_force_buffers.hpp"
@@ -12,11 +13,8 @@
 
 namespace thicket::physics {
 
-// Which Coulomb bound a frictional contact obeys under the critical load model.
-enum class FrictionCap : std::uint8_t {
-  full,     // |F_t| <= mu |F_n| (the paper)
-  reduced,  // |F_t| <= mu (|F_n| - F_CLM) (LF_DEM's choice)
-};
+// Which Coulomb bound a frictional contact obeys (the framework's FrictionLaw holds the law).
+using FrictionCap = thicket::FrictionCap;
 
 struct ContactParameters {
   double stiffness = 1e4;  // k_n, force per overlap
@@ -31,6 +29,9 @@ struct ContactParameters {
   double friction = 0.0;       // mu; 0: frictionless, and no history is kept at all
   double critical_load = 0.0;  // F_CLM: friction acts only while |F_n| > F_CLM
   FrictionCap cap = FrictionCap::full;
+
+  // The Coulomb law of friction, critical_load and cap, the one the force loop applies.
+  [[nodiscard]] FrictionLaw friction_law() const { return {friction, critical_load, cap}; }
 };
 
 // One touching pair (gap h < 0) as of the last force evaluation.
