@@ -39,30 +39,7 @@ void check_output_path(const Settings& scene, const RunOptions& options) {
 }
 }  // namespace
 
-double scene_shear_rate(const Settings& scene) {
-  if (!scene.has("flow")) return 0.0;
-  const Settings& flow = scene.section("flow");
-  return flow.has("shear_rate") ? flow.real("shear_rate") : 0.0;
-}
-
-void check_run_settings(const Settings& scene, const RunOptions& options) {
-  check_output_path(scene, options);
-  const double shear_rate = scene_shear_rate(scene);
-  const Settings& run = scene.section("run");
-  if (shear_rate <= 0.0 && run.has("strain")) {
-    run.fail("strain", "run.steps when flow.shear_rate is 0 (no strain accumulates)", "run.strain");
-  }
-  if (shear_rate > 0.0) return;
-  for (const Settings& entry : scene.sections("observers")) {
-    if (entry.has("every") && entry.section("every").has("strain")) {
-      entry.section("every").fail("strain", "every: {steps: n} when flow.shear_rate is 0", "a strain interval");
-    }
-    if (entry.has("at")) entry.fail("at", "every: {steps: n} when flow.shear_rate is 0", "at: strains");
-    if (entry.has("after") && entry.section("after").real("strain") > 0.0) {
-      entry.section("after").fail("strain", "no warm-up strain when flow.shear_rate is 0", "a strain");
-    }
-  }
-}
+void check_run_settings(const Settings& scene, const RunOptions& options) { check_output_path(scene, options); }
 
 namespace {
 // A strain that the step cannot resolve would run 0 steps and still say `complete`; one that

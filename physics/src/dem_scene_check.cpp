@@ -204,6 +204,26 @@ void check_contact_stiffness(const Settings& scene) {
   }
 }
 
+// Without flow no strain accumulates: a run length or a trigger in strain would never be reached.
+void check_strain_needs_flow(const Settings& scene) {
+  const Settings& flow = scene.section("flow");
+  const double shear_rate = flow.has("shear_rate") ? flow.real("shear_rate") : 0.0;
+  const Settings& run = scene.section("run");
+  if (shear_rate <= 0.0 && run.has("strain")) {
+    run.fail("strain", "run.steps when flow.shear_rate is 0 (no strain accumulates)", "run.strain");
+  }
+  if (shear_rate > 0.0) return;
+  for (const Settings& entry : scene.sections("observers")) {
+    if (entry.has("every") && entry.section("every").has("strain")) {
+      entry.section("every").fail("strain", "every: {steps: n} when flow.shear_rate is 0", "a strain interval");
+    }
+    if (entry.has("at")) entry.fail("at", "every: {steps: n} when flow.shear_rate is 0", "at: strains");
+    if (entry.has("after") && entry.section("after").real("strain") > 0.0) {
+      entry.section("after").fail("strain", "no warm-up strain when flow.shear_rate is 0", "a strain");
+    }
+  }
+}
+
 }  // namespace
 
 std::optional<double> earliest_observer_warm_up(const Settings& scene) {
@@ -275,6 +295,7 @@ void check_dem_scene(const Settings& scene) {
                 "shear_rate " + number_text(flow.real("shear_rate")));
     }
   }
+  check_strain_needs_flow(scene);
 }
 
 }  // namespace thicket::physics

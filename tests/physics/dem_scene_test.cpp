@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <numbers>
 #include <string>
@@ -90,6 +91,27 @@ TEST_F(DemScene, CrossKeyMistakesPointAtTheKey) {
                             "forces: {contact: {}}\n"),
             "box.size");
   EXPECT_EQ(error_key(run + "particles: {from: missing.h5}\n"), "particles.from");
+}
+
+TEST_F(DemScene, StrainWithoutFlowIsRefusedAtTheKeyThatAsksForIt) {
+  // The DEM owns flow.shear_rate, so its scene check (not the framework) refuses what needs
+  // strain when there is none.
+  struct Idle final : Observer {
+    [[nodiscard]] Needs needs() const override { return Needs(); }
+    void observe(const SnapshotView& snapshot, Sink& sink) override { (void)snapshot; (void)sink; }
+  };
+  registry_.add_observer({"rheology", "a stand-in", nullptr}, [](const Settings&) { return std::make_unique<Idle>(); });
+  const std::string still = "particles: {count: 100}\nvolume_fraction: 0.3\nflow: {shear_rate: 0}\n";
+  EXPECT_EQ(error_key("run: {strain: 1}\n" + still), "run.strain");
+  EXPECT_NE(last_message_.find("expected run.steps when flow.shear_rate is 0 (no strain accumulates), got run.strain"),
+            std::string::npos)
+      << last_message_;
+  EXPECT_EQ(error_key(run + still + "observers: [{type: rheology, every: {strain: 0.1}}]\n"), "observers[0].every.strain");
+  EXPECT_EQ(error_key(run + still + "observers: [{type: rheology, at: {strains: [0.1]}}]\n"), "observers[0].at");
+  EXPECT_EQ(error_key(run + still + "observers: [{type: rheology, every: {steps: 2}, after: {strain: 0.1}}]\n"),
+            "observers[0].after.strain");
+  EXPECT_EQ(error_key(run + still + "observers: [{type: rheology, every: {steps: 2}}]\n"), "");
+  EXPECT_EQ(error_key("run: {strain: 0.1}\nparticles: {count: 100}\nvolume_fraction: 0.3\n"), "");
 }
 
 TEST_F(DemScene, AMixThatRoundsASpeciesToNoSphereOrOverflowsIsRefusedAtItsKey) {

@@ -43,11 +43,9 @@ struct RunReport {
 // The trigger an observer entry of the scene asks for: (every | at) and after its warm-up.
 [[nodiscard]] TriggerPtr observer_trigger(const Settings& entry);
 
-// The scene's flow.shear_rate (0 when the physics declares no flow section).
-[[nodiscard]] double scene_shear_rate(const Settings& scene);
-
-// Checks the scene keys that depend on each other across components: a strain-based trigger
-// or run length needs flow, and the output file may be written.
+// Checks what the run's options decide about the scene: the output file may be written. (What a
+// strain-based trigger or run length needs of the model, the physics' scene check decides: the
+// DEM's check_dem_scene refuses them without flow.)
 void check_run_settings(const Settings& scene, const RunOptions& options);
 
 // One run of a validated scene. Construction does all the preparation that can fail on bad

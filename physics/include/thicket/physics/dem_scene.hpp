@@ -24,8 +24,9 @@ namespace thicket::physics {
 [[nodiscard]] std::vector<ComponentInfo> dem_force_terms();
 
 // Combinations the schema cannot see alone (particles.count without volume_fraction, density
-// and stokes_number both given, explicit particles without a box or outside it, ...). Throws
-// ConfigError through Settings::fail, pointing at the key.
+// and stokes_number both given, explicit particles without a box or outside it, run.strain or
+// a strain trigger without flow, ...). Throws ConfigError through Settings::fail, pointing at
+// the key.
 void check_dem_scene(const Settings& scene);
 
 // The most spheres a scene may have: particle indices are 32-bit in the contact and neighbour lists.
