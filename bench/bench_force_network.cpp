@@ -45,7 +45,7 @@ void BM_ForceNetworkDefaultAnalyses(benchmark::State& state) {
       benchmark::DoNotOptimize(thicket::graphs::network_statistics(thicket::graphs::named_subnetwork(network, name)));
     }
   }
-  state.counters["contacts"] = static_cast<double>(snapshot.contacts.size());
+  state.counters["contacts"] = static_cast<double>(snapshot.contacts().size());
 }
 
 void BM_SimulationStepsOfTheSameScene(benchmark::State& state) {

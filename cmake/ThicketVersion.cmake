@@ -4,4 +4,7 @@
 # Bumped whenever a public header changes in a way that breaks compiled plugins.
 # 2: Observer and PhysicsModule gained the checkpoint functions (resumable, write_checkpoint,
 # read_checkpoint), which change their virtual tables.
-set(THICKET_PLUGIN_ABI 2)
+# 3: SnapshotView became a class whose arrays are behind accessors that refuse data not
+# requested, and carries the physics' ModelView; RunInfo holds that model instead of the scene;
+# PhysicsModule gained model(); ComponentInfo gained requires_force_terms.
+set(THICKET_PLUGIN_ABI 3)

@@ -94,6 +94,17 @@ std::unique_ptr<PhysicsModule> Registry::make_physics(const Settings& scene) con
 
 void Registry::check_scene(const Settings& scene) const {
   for (const SceneCheck& check : scene_checks_) check(scene);
+  if (!scene.has("observers")) return;
+  const bool has_forces = scene.has("forces");
+  for (const Settings& entry : scene.sections("observers")) {
+    const auto found = observers_.find(entry.text("type"));
+    if (found == observers_.end()) continue;
+    for (const std::string& term : found->second.info.requires_force_terms) {
+      if (has_forces && scene.section("forces").has(term)) continue;
+      entry.fail("type", "a scene with forces." + term + " (a " + found->first + " observer reads the " + term + " term)",
+                 "no forces." + term);
+    }
+  }
 }
 
 std::shared_ptr<const ParameterSchema> Registry::trigger_schema() {

@@ -65,6 +65,16 @@ RunOutcome Scheduler::run(RunLength length, ProgressReporter* progress, const Ru
   };
 
   RunOutcome outcome;
+  // A failure that is not the output's: what was written before it is kept.
+  const auto end_keeping_output = [&](const char* why) {
+    outcome.failure = why;
+    try {
+      flush_();
+    } catch (const std::exception& flush_error) {
+      outcome.failure += std::string("; writing the output failed too: ") + flush_error.what();
+      outcome.write_failed = true;
+    }
+  };
   // Progress is reported between chunks; a chunk aims at ~0.25 s of wall time so the bar
   // moves smoothly. Chunking never changes the trajectory: advance(a + b) == advance(a), advance(b).
   std::int64_t chunk = 16;
@@ -103,7 +113,13 @@ RunOutcome Scheduler::run(RunLength length, ProgressReporter* progress, const Ru
           Sink& sink = observer_root_.group(scheduled->name);
           // The clock axes last: after a kill mid-event they are the shortest series, so their
           // length counts the complete observations (docs/output-format.md, "Durability").
-          scheduled->observer->observe(snapshot, sink);
+          // Each observer sees only what it asked for, so one that reads what it did not ask for
+          // fails whether or not another due observer asked for it.
+          try {
+            scheduled->observer->observe(snapshot.restricted_to(scheduled->observer->needs()), sink);
+          } catch (const UnrequestedSnapshotData& error) {
+            throw UnrequestedSnapshotData(error.need(), "observer '" + scheduled->name + "': " + error.what());
+          }
           sink.append("strain", after.strain);
           sink.append("step", static_cast<double>(after.step));
           sink.append("time", after.time);
@@ -123,13 +139,10 @@ RunOutcome Scheduler::run(RunLength length, ProgressReporter* progress, const Ru
     }
     outcome.completed = outcome.stop_signal == 0;
   } catch (const SimulationError& error) {
-    outcome.failure = error.what();
-    try {
-      flush_();
-    } catch (const std::exception& flush_error) {
-      outcome.failure += std::string("; writing the output failed too: ") + flush_error.what();
-      outcome.write_failed = true;
-    }
+    end_keeping_output(error.what());
+  } catch (const UnrequestedSnapshotData& error) {
+    // An observer's mistake (it reads what its needs() do not ask for) ends the run as a blow-up does.
+    end_keeping_output(error.what());
   } catch (const std::exception& error) {
     // The output (or a checkpoint) could not be written: a full disk, an I/O error.
     outcome.failure = std::string("writing the output failed: ") + error.what();

@@ -278,10 +278,9 @@ RunReport SimulationRun::execute(ProgressReporter* progress) {
     output.flush();
 
     RunInfo info;
-    info.scene = &scene_.root;
+    info.model = physics_->model();
     info.particle_count = physics_->particle_count();
     info.timestep = physics_->timestep();
-    info.shear_rate = physics_->shear_rate();
     info.seed = seed_;
     scheduler.begin(info);
     if (options_.resume) scheduler.read_checkpoint(StateReader(*checkpoint_, "/scheduler"));

@@ -5,17 +5,24 @@ namespace thicket::graphs {
 ForceNetwork build_force_network(const SnapshotView& snapshot) {
   const std::size_t n = snapshot.particle_count();
   ForceNetwork network(n);
+  const std::span<const std::uint64_t> ids = snapshot.ids();
+  const std::span<const double> radii = snapshot.radii();
+  const std::span<const std::uint8_t> species = snapshot.species();
+  // The grains' positions are optional: a network of contacts alone has its branch vectors.
+  const bool with_positions = snapshot.has(Need::positions);
+  const std::span<const Vec3> positions = with_positions ? snapshot.positions() : std::span<const Vec3>{};
   for (std::size_t k = 0; k < n; ++k) {
     Grain& grain = network[k];
-    grain.id = snapshot.ids[k];
-    grain.radius = snapshot.radii[k];
-    grain.species = snapshot.species.empty() ? 0 : snapshot.species[k];
-    if (!snapshot.positions.empty()) grain.position = snapshot.positions[k];
+    grain.id = ids[k];
+    grain.radius = radii[k];
+    grain.species = species[k];
+    if (with_positions) grain.position = positions[k];
   }
+  const std::span<const ContactRecord> contacts = snapshot.contacts();
   double total = 0.0;
-  for (const ContactRecord& c : snapshot.contacts) total += c.normal_total();
-  const double mean = snapshot.contacts.empty() ? 0.0 : total / static_cast<double>(snapshot.contacts.size());
-  for (const ContactRecord& c : snapshot.contacts) {
+  for (const ContactRecord& c : contacts) total += c.normal_total();
+  const double mean = contacts.empty() ? 0.0 : total / static_cast<double>(contacts.size());
+  for (const ContactRecord& c : contacts) {
     Contact edge;
     edge.from_grain = c.i;
     edge.normal_force = c.normal_total();

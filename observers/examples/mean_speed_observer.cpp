@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "thicket/framework/accumulators.hpp"
@@ -17,7 +18,8 @@ class MeanSpeedObserver final : public thicket::Observer {
  public:
   explicit MeanSpeedObserver(double scale) : scale_(scale) {}
 
-  // Only what is declared here is filled in the snapshot.
+  // Only what is declared here is in the snapshot: asking it for anything else (say
+  // snapshot.contacts()) throws thicket::UnrequestedSnapshotData, and the run fails saying so.
   [[nodiscard]] thicket::Needs needs() const override {
     return thicket::Need::positions | thicket::Need::velocities;
   }
@@ -29,11 +31,15 @@ class MeanSpeedObserver final : public thicket::Observer {
       sink.append("mean_speed", std::numeric_limits<double>::quiet_NaN());
       return;
     }
-    const double shear_rate = snapshot.box.shear_rate;
+    // The model (thicket::ModelView) comes from the physics: the imposed shear rate, the fluid,
+    // the contacts' friction law, the force terms.
+    const double shear_rate = snapshot.model().shear_rate;
+    const std::span<const thicket::Vec3> positions = snapshot.positions();    // one per particle
+    const std::span<const thicket::Vec3> velocities = snapshot.velocities();
     double total = 0.0;
     for (std::size_t i = 0; i < count; ++i) {
-      const thicket::Vec3 affine_velocity(shear_rate * snapshot.positions[i].y(), 0.0, 0.0);
-      total += (snapshot.velocities[i] - affine_velocity).norm();
+      const thicket::Vec3 affine_velocity(shear_rate * positions[i].y(), 0.0, 0.0);
+      total += (velocities[i] - affine_velocity).norm();
     }
     const double mean_speed = scale_ * total / static_cast<double>(count);
     sink.append("mean_speed", mean_speed);

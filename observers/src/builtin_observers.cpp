@@ -19,7 +19,6 @@ void register_builtin_observers(Registry& registry) {
                         [](const Settings& p) { return std::make_unique<MobilizationObserver>(p); });
   registry.add_observer(ForceNetworkObserver::info(),
                         [](const Settings& p) { return std::make_unique<ForceNetworkObserver>(p); });
-  registry.add_scene_check(MobilizationObserver::check_scene);
 }
 
 }  // namespace thicket::observers

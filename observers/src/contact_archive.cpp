@@ -10,11 +10,10 @@ void ContactArchiveWriter::write(const SnapshotView& snapshot, Sink& group) {
   const std::size_t n = snapshot.particle_count();
   if (kept_ == 0) {
     Sink& grains = group.group("grains");
-    std::vector<std::int64_t> ids(snapshot.ids.begin(), snapshot.ids.end());
+    std::vector<std::int64_t> ids(snapshot.ids().begin(), snapshot.ids().end());
     grains.write("id", ids, {n});
-    grains.write("radius", std::vector<double>(snapshot.radii.begin(), snapshot.radii.end()), {n});
-    std::vector<std::int64_t> species(n, 0);
-    for (std::size_t k = 0; k < snapshot.species.size(); ++k) species[k] = snapshot.species[k];
+    grains.write("radius", std::vector<double>(snapshot.radii().begin(), snapshot.radii().end()), {n});
+    std::vector<std::int64_t> species(snapshot.species().begin(), snapshot.species().end());
     grains.write("species", species, {n});
   }
   Sink& out = group.group("snapshot_" + std::to_string(kept_));
@@ -24,13 +23,14 @@ void ContactArchiveWriter::write(const SnapshotView& snapshot, Sink& group) {
   out.set_attribute("shear_offset", snapshot.box.shear_offset);
   out.set_attribute("shear_rate", snapshot.box.shear_rate);
   out.write("box_size", std::vector<double>{snapshot.box.size.x(), snapshot.box.size.y(), snapshot.box.size.z()}, {3});
-  write_vectors(out, "position", snapshot.positions);
+  write_vectors(out, "position", snapshot.positions());
 
-  const std::size_t k = snapshot.contacts.size();
+  const std::span<const ContactRecord> contacts = snapshot.contacts();
+  const std::size_t k = contacts.size();
   std::vector<std::int64_t> i(k), j(k), state(k), image(3 * k);
   std::vector<double> normal_contact(k), normal_lubrication(k), tangential(3 * k), branch(3 * k);
   for (std::size_t c = 0; c < k; ++c) {
-    const ContactRecord& record = snapshot.contacts[c];
+    const ContactRecord& record = contacts[c];
     i[c] = record.i;
     j[c] = record.j;
     state[c] = static_cast<std::int64_t>(record.state);
@@ -136,13 +136,11 @@ ArchivedSnapshot ArchivedSnapshot::read(const Hdf5Input& file, const std::string
 SnapshotView ArchivedSnapshot::view() const {
   SnapshotView v;
   v.clock = clock_;
-  v.provided = Need::positions | Need::contacts;
   v.box = box_;
-  v.ids = ids_;
-  v.radii = radii_;
-  v.species = species_;
-  v.positions = positions_;
-  v.contacts = contacts_;
+  // The model is not archived: the view has none (model() says so).
+  v.set_particles(ids_, radii_, species_);
+  v.set_positions(positions_);
+  v.set_contacts(contacts_);
   return v;
 }
 

@@ -145,26 +145,24 @@ void CoordinationObserver::begin_run(const RunInfo& run, Sink& sink) {
 void CoordinationObserver::observe(const SnapshotView& snapshot, Sink& sink) {
   const std::size_t particle_count = snapshot.particle_count();
   const auto n = static_cast<double>(particle_count);
-  statistics_.record(sink, "contacts", static_cast<double>(snapshot.contacts.size()));
-  statistics_.record(sink, "Z", 2.0 * static_cast<double>(snapshot.contacts.size()) / n);
+  const std::span<const ContactRecord> contacts = snapshot.contacts();
+  statistics_.record(sink, "contacts", static_cast<double>(contacts.size()));
+  statistics_.record(sink, "Z", 2.0 * static_cast<double>(contacts.size()) / n);
   // The pairs "at contact" as the regularised lubrication sees them: touching, or closer than
   // h_min (xi < xi_min in the paper's terms), where the lubrication no longer grows.
   statistics_.record(sink, "Z_within_gap_min",
-                     2.0 * static_cast<double>(snapshot.contacts.size() + snapshot.near_contacts.size()) / n);
+                     2.0 * static_cast<double>(contacts.size() + snapshot.near_contacts().size()) / n);
   const BackboneCoordination backbone =
-      coordination_without_rattlers(particle_count, snapshot.contacts, rattler_threshold_);
+      coordination_without_rattlers(particle_count, contacts, rattler_threshold_);
   statistics_.record(sink, "Z_without_rattlers", backbone.z);
   statistics_.record(sink, "rattler_fraction", 1.0 - static_cast<double>(backbone.particles) / n);
 
-  const std::array<double, 3> by_state = coordination_by_state(particle_count, snapshot.contacts);
+  const std::array<double, 3> by_state = coordination_by_state(particle_count, contacts);
   statistics_.record(sink, "Z_frictionless", by_state[static_cast<std::size_t>(ContactState::frictionless)]);
   statistics_.record(sink, "Z_sticking", by_state[static_cast<std::size_t>(ContactState::sticking)]);
   statistics_.record(sink, "Z_sliding", by_state[static_cast<std::size_t>(ContactState::sliding)]);
 
-  // A view without species (hand-made) is one species: every particle is species 0.
-  const std::vector<std::uint8_t> one_species(snapshot.species.empty() ? particle_count : 0, 0);
-  const std::span<const std::uint8_t> species =
-      snapshot.species.empty() ? std::span<const std::uint8_t>(one_species) : snapshot.species;
+  const std::span<const std::uint8_t> species = snapshot.species();
   const std::size_t present =
       species.empty() ? 1 : static_cast<std::size_t>(*std::max_element(species.begin(), species.end())) + 1;
   if (!species_count_) species_count_ = present;
@@ -173,7 +171,7 @@ void CoordinationObserver::observe(const SnapshotView& snapshot, Sink& sink) {
     throw std::logic_error("coordination: the snapshot has " + std::to_string(present) + " species, the first had " +
                            std::to_string(*species_count_));
   }
-  const SpeciesCoordination by_species = coordination_by_species(species, present, snapshot.contacts);
+  const SpeciesCoordination by_species = coordination_by_species(species, present, contacts);
   for (std::size_t a = 0; a < present; ++a) {
     const std::string name_a = "Z_s" + std::to_string(a);
     statistics_.record(sink, name_a, by_species.z_species[a]);
@@ -183,7 +181,7 @@ void CoordinationObserver::observe(const SnapshotView& snapshot, Sink& sink) {
   }
 
   statistics_.record_row(sink, "contact_number_fraction",
-                         contact_number_fractions(particle_count, snapshot.contacts, max_contacts_));
+                         contact_number_fractions(particle_count, contacts, max_contacts_));
 }
 
 void CoordinationObserver::end_run(Sink& sink, Summary& summary, const std::string& prefix) {

@@ -122,10 +122,7 @@ ForceDistributionObserver::ForceDistributionObserver(const Settings& params)
 void ForceDistributionObserver::begin_run(const RunInfo& run, Sink& sink) {
   // Tangential forces need friction; without it every |F_t| is 0 and P(|F_t|/<|F_t|>) does not
   // exist, so a frictionless scene writes no tangential datasets at all.
-  if (run.scene != nullptr && run.scene->has("forces")) {
-    const Settings& forces = run.scene->section("forces");
-    tangential_enabled_ = forces.has("contact") && forces.section("contact").real("friction") > 0.0;
-  }
+  tangential_enabled_ = run.model.friction && run.model.friction->frictional();
   sink.set_attribute("normal_force", std::string_view(contact_force_only_ ? "contact" : "total"));
   sink.set_attribute("pairs", std::string_view(with_near_contacts_ ? "within_gap_min" : "contacts"));
   sink.set_attribute("std_ddof", std::int64_t{1});
@@ -139,10 +136,11 @@ double ForceDistributionObserver::normal_force(const ContactRecord& contact) con
 }
 
 void ForceDistributionObserver::observe(const SnapshotView& snapshot, Sink& sink) {
-  std::span<const ContactRecord> contacts = snapshot.contacts;
+  std::span<const ContactRecord> contacts = snapshot.contacts();
   if (with_near_contacts_) {
-    pairs_.assign(snapshot.contacts.begin(), snapshot.contacts.end());
-    pairs_.insert(pairs_.end(), snapshot.near_contacts.begin(), snapshot.near_contacts.end());
+    const std::span<const ContactRecord> near = snapshot.near_contacts();
+    pairs_.assign(contacts.begin(), contacts.end());
+    pairs_.insert(pairs_.end(), near.begin(), near.end());
     contacts = pairs_;
   }
   const auto count = static_cast<double>(contacts.size());

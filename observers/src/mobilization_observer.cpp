@@ -11,29 +11,17 @@
 
 namespace thicket::observers {
 
-CoulombLimit CoulombLimit::from_scene(const Settings& scene) {
-  if (!scene.has("forces") || !scene.section("forces").has("contact")) {
-    throw std::runtime_error(
-        "mobilization observer: the scene has no forces.contact term, so there is no Coulomb limit to "
-        "measure against (add forces.contact or remove the observer)");
-  }
-  const Settings& contact = scene.section("forces").section("contact");
-  return {.friction = contact.real("friction"),
-          .critical_load = contact.real("critical_load"),
-          .reduced_cap = contact.text("cap") == "reduced"};
-}
-
-MobilizationCounts count_mobilization(std::span<const ContactRecord> contacts, const CoulombLimit& limit,
+MobilizationCounts count_mobilization(std::span<const ContactRecord> contacts, const FrictionLaw& law,
                                       double tolerance) {
   MobilizationCounts counts;
   counts.contacts = contacts.size();
   for (const ContactRecord& c : contacts) {
     // |F^C_n| with the dashpot, the load the contact term bounds F_t with (docs/physics.md).
     const double load = std::abs(c.normal_contact);
-    if (limit.friction_active(load)) {
+    if (law.active(load)) {
       ++counts.frictional;
       // The tolerance absorbs the rounding of the cap's rescaling F_t -> cap F_t/|F_t|.
-      if (c.tangential.norm() >= (1.0 - tolerance) * limit.cap(load)) ++counts.mobilized;
+      if (c.tangential.norm() >= (1.0 - tolerance) * law.bound(load)) ++counts.mobilized;
     }
     if (c.state == ContactState::sticking) ++counts.sticking;
     if (c.state == ContactState::sliding) ++counts.sliding;
@@ -51,46 +39,41 @@ ComponentInfo MobilizationObserver::info() {
                .doc = "a frictional contact is mobilized when |F_t| >= (1 - tolerance) x its Coulomb cap",
                .default_value = "1e-6",
                .bounds = {.min = 0.0, .max = 1.0, .min_inclusive = true, .max_inclusive = false}});
-  return {"mobilization", schema->doc(), schema};
+  return {"mobilization", schema->doc(), schema, {"contact"}};
 }
 
 MobilizationObserver::MobilizationObserver(const Settings& params) : tolerance_(params.real("tolerance")) {}
 
-void MobilizationObserver::check_scene(const Settings& scene) {
-  if (!scene.has("observers") || !scene.has("forces") || scene.section("forces").has("contact")) return;
-  for (const Settings& observer : scene.sections("observers")) {
-    if (observer.text("type") == "mobilization") {
-      observer.fail("type", "a scene with forces.contact (mobilization measures the contact term's Coulomb limit)",
-                    "no forces.contact");
-    }
-  }
-}
-
 void MobilizationObserver::begin_run(const RunInfo& run, Sink& sink) {
-  if (run.scene == nullptr) throw std::runtime_error("mobilization observer: the run has no scene to read mu from");
-  limit_ = CoulombLimit::from_scene(*run.scene);
-  sink.set_attribute("friction", limit_->friction);
-  sink.set_attribute("critical_load", limit_->critical_load);
-  sink.set_attribute("cap", std::string_view(limit_->reduced_cap ? "reduced" : "full"));
+  if (!run.model.friction) {
+    throw std::runtime_error(
+        "mobilization observer: the model has no contact term, so there is no Coulomb limit to measure against "
+        "(add forces.contact or remove the observer)");
+  }
+  law_ = run.model.friction;
+  sink.set_attribute("friction", law_->friction);
+  sink.set_attribute("critical_load", law_->critical_load);
+  sink.set_attribute("cap", friction_cap_name(law_->cap));
   sink.set_attribute("tolerance", tolerance_);
 }
 
 void MobilizationObserver::write_onset_stress(const SnapshotView& snapshot, Sink& sink) const {
-  if (!(limit_->critical_load > 0.0) || snapshot.radii.empty()) return;
+  const std::span<const double> radii = snapshot.radii();
+  if (!(law_->critical_load > 0.0) || radii.empty()) return;
   // sigma* = F_CLM/(1.5 pi d_s^2), d_s the smallest diameter (physics.md, the paper after Mari et al. 2014).
-  const double smallest_diameter = 2.0 * *std::min_element(snapshot.radii.begin(), snapshot.radii.end());
+  const double smallest_diameter = 2.0 * *std::min_element(radii.begin(), radii.end());
   sink.set_attribute("smallest_diameter", smallest_diameter);
   sink.set_attribute("onset_stress",
-                     limit_->critical_load / (1.5 * std::numbers::pi * smallest_diameter * smallest_diameter));
+                     law_->critical_load / (1.5 * std::numbers::pi * smallest_diameter * smallest_diameter));
 }
 
 void MobilizationObserver::observe(const SnapshotView& snapshot, Sink& sink) {
-  if (!limit_) throw std::logic_error("MobilizationObserver::observe before begin_run");
+  if (!law_) throw std::logic_error("MobilizationObserver::observe before begin_run");
   if (first_snapshot_) {
     write_onset_stress(snapshot, sink);
     first_snapshot_ = false;
   }
-  const MobilizationCounts counts = count_mobilization(snapshot.contacts, *limit_, tolerance_);
+  const MobilizationCounts counts = count_mobilization(snapshot.contacts(), *law_, tolerance_);
   statistics_.record(sink, "contacts", static_cast<double>(counts.contacts));
   // Fractions of no contacts are undefined: NaN in the series, left out of the steady means.
   const double all = counts.contacts > 0 ? static_cast<double>(counts.contacts) : std::numeric_limits<double>::quiet_NaN();

@@ -43,12 +43,12 @@ OverlapFigures overlap_figures(std::span<const ContactRecord> contacts, std::spa
 }
 
 void RheologyObserver::begin_run(const RunInfo& run, Sink& sink) {
-  sink.set_attribute("shear_rate", run.shear_rate);
+  sink.set_attribute("shear_rate", run.model.shear_rate);
   sink.write_text("stress_components", "xx, yy, zz, xy, xz, yz (the symmetric tensor's upper triangle)");
 }
 
 void RheologyObserver::observe(const SnapshotView& snapshot, Sink& sink) {
-  const StressParts& parts = *snapshot.stress;
+  const StressParts& parts = snapshot.stress();
   const Mat3 total = parts.total();
   const std::array<std::pair<std::string, const Mat3*>, 6> named_parts{{{"contact", &parts.contact},
                                                                          {"lubrication", &parts.lubrication},
@@ -61,7 +61,8 @@ void RheologyObserver::observe(const SnapshotView& snapshot, Sink& sink) {
   }
   // Stress in units of eta_f * gdot: eta_s = sigma_xy / (eta_f gdot) (physics.md). Without
   // flow there is no viscosity to report.
-  const double scale = snapshot.fluid_viscosity * snapshot.box.shear_rate;
+  const ModelView& model = snapshot.model();
+  const double scale = model.fluid_viscosity * model.shear_rate;
   if (scale > 0.0) {
     statistics_.record(sink, "eta_s", total(0, 1) / scale);
     for (const auto& [part, tensor] : named_parts) {
@@ -75,7 +76,7 @@ void RheologyObserver::observe(const SnapshotView& snapshot, Sink& sink) {
   // solvent part (stress is positive in tension, docs/physics.md).
   const Mat3 particle = total - parts.solvent;
   statistics_.record(sink, "particle_pressure", -particle.trace() / 3.0);
-  const OverlapFigures overlaps = overlap_figures(snapshot.contacts, snapshot.radii);
+  const OverlapFigures overlaps = overlap_figures(snapshot.contacts(), snapshot.radii());
   statistics_.record(sink, "max_overlap", overlaps.max);
   // Without contacts the mean overlap is undefined: NaN in the series, left out of the mean.
   record_if_defined(statistics_, sink, "mean_overlap", overlaps.mean);

@@ -65,6 +65,16 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
     }
     fluid_viscosity_ = viscosity;
   }
+  model_.shear_rate = box_.shear_rate();
+  model_.fluid_viscosity = options_.fluid_viscosity;
+  model_.hydrodynamic = fluid_viscosity_.has_value();
+  for (const auto& term : terms_) {
+    model_.force_terms.emplace_back(term->name());
+    const std::optional<FrictionLaw> law = term->friction_law();
+    if (!law) continue;
+    if (model_.friction) throw std::invalid_argument("DemModule: two terms give the contacts a friction law");
+    model_.friction = law;
+  }
   std::optional<double> reach;
   for (const auto& term : terms_) {
     if (const auto term_reach = term->pair_reach()) reach = std::max(reach.value_or(0.0), *term_reach);
@@ -212,22 +222,16 @@ std::span<const TimestepChange> DemModule::timestep_changes() const {
 const SnapshotView& DemModule::snapshot(Needs needs) {
   view_ = SnapshotView{};
   view_.clock = clock_;
-  view_.provided = needs;
   view_.box = box_.view();
   view_.timestep = integrator_.timestep();
-  view_.fluid_viscosity = options_.fluid_viscosity;
-  view_.ids = particles_.id;
-  view_.radii = particles_.radius;
-  view_.species = particles_.species;
+  view_.set_model(model_);
+  view_.set_particles(particles_.id, particles_.radius, particles_.species);
   // Observers see the positions in the box (and the velocities that go with them).
   wrapped_positions_ = particles_.position;
   wrapped_velocities_ = particles_.velocity;
   for (std::size_t k = 0; k < particles_.size(); ++k) box_.wrap(wrapped_positions_[k], wrapped_velocities_[k]);
-  if (needs.has(Need::positions)) view_.positions = wrapped_positions_;
-  if (needs.has(Need::velocities)) {
-    view_.velocities = wrapped_velocities_;
-    view_.angular_velocities = particles_.angular_velocity;
-  }
+  if (needs.has(Need::positions)) view_.set_positions(wrapped_positions_);
+  if (needs.has(Need::velocities)) view_.set_velocities(wrapped_velocities_, particles_.angular_velocity);
   // Contacts and stress come from the stored last force evaluation: nothing is recomputed,
   // so a snapshot cannot change the trajectory.
   const ForceContext context = force_context();
@@ -240,7 +244,7 @@ const SnapshotView& DemModule::snapshot(Needs needs) {
     for (ContactRecord& record : contact_records_) {
       record.image = box_.minimum_image(wrapped_positions_[record.i], wrapped_positions_[record.j]).image;
     }
-    view_.contacts = contact_records_;
+    view_.set_contacts(contact_records_);
   }
   if (needs.has(Need::near_contacts)) {
     near_records_.clear();
@@ -248,14 +252,14 @@ const SnapshotView& DemModule::snapshot(Needs needs) {
     for (ContactRecord& record : near_records_) {
       record.image = box_.minimum_image(wrapped_positions_[record.i], wrapped_positions_[record.j]).image;
     }
-    view_.near_contacts = near_records_;
+    view_.set_near_contacts(near_records_);
   }
   if (needs.has(Need::stress)) {
     stress_ = StressParts{};
     for (const auto& term : terms_) term->add_stress(context, particles_, stress_);
     if (fluid_viscosity_) add_fluid_stress(particles_, box_, *fluid_viscosity_, stress_);
     stress_.kinetic = kinetic_stress(particles_, box_);
-    view_.stress = &stress_;
+    view_.set_stress(stress_);
   }
   return view_;
 }

@@ -27,12 +27,13 @@ class StillPhysics : public PhysicsModule {
   [[nodiscard]] double timestep() const override { return 1.0; }
   [[nodiscard]] double shear_rate() const override { return 0.0; }
   [[nodiscard]] std::size_t particle_count() const override { return particles_; }
+  [[nodiscard]] const ModelView& model() const override { return model_; }
   std::int64_t advance(std::int64_t steps) override {
     clock_.step += steps;
     return steps;
   }
   [[nodiscard]] const SnapshotView& snapshot(Needs needs) override {
-    view_.provided = needs;
+    (void)needs;
     return view_;
   }
   void write_state(Sink& group) const override { (void)group; }
@@ -41,6 +42,7 @@ class StillPhysics : public PhysicsModule {
  private:
   std::size_t particles_;
   Clock clock_;
+  ModelView model_;
   SnapshotView view_;
 };
 

@@ -352,6 +352,19 @@ TEST_F(SceneTest, RegistrySceneChecksRun) {
   EXPECT_EQ(error.expected(), "a steps trigger (there is no flow, so strain stays 0)");
 }
 
+TEST_F(SceneTest, AnObserverThatRequiresAForceTermIsRefusedWithoutIt) {
+  // ComponentInfo::requires_force_terms: checked by the registry with the scene checks, at the
+  // observer's type, before anything runs; the observer reads no force keys itself.
+  registry_.add_observer({"dissipation", "work of the drag", nullptr, {"drag"}},
+                         [](const Settings&) { return std::make_unique<IdleObserver>(); });
+  const std::string text = std::string(base_scene) + "  - type: dissipation\n    every: {steps: 5}\n";
+  const ConfigError error = load_error(text);
+  expect_in_file(error, 13, 11, "observers[2].type");
+  EXPECT_EQ(error.expected(), "a scene with forces.drag (a dissipation observer reads the drag term)");
+  EXPECT_EQ(error.got(), "no forces.drag");
+  EXPECT_EQ(load(text, {"forces.drag={}"}).root.sections("observers").size(), 3u);
+}
+
 TEST_F(SceneTest, OverridesAreAppliedAndValidated) {
   const Scene scene = load(base_scene, {"forces.contact.stiffness=2e4", "particles.diameters=[1,1.2]", "seed=7",
                                         "forces.drag={}", "flow.shear_rate=1", "observers[1].every.steps=3"});

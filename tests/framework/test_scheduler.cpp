@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <variant>
 
 #include "thicket/framework/memory_sink.hpp"
 #include "thicket/framework/simulation_error.hpp"
@@ -17,11 +18,15 @@ class CountingPhysics final : public PhysicsModule {
   CountingPhysics(double dt, double shear_rate) : dt_(dt), shear_rate_(shear_rate) {
     ids_ = {0, 1};
     radii_ = {0.5, 0.5};
+    species_ = {0, 0};
+    positions_ = {Vec3(1, 2, 3), Vec3(4, 5, 6)};
+    model_.shear_rate = shear_rate;
   }
   const Clock& clock() const override { return clock_; }
   double timestep() const override { return dt_; }
   double shear_rate() const override { return shear_rate_; }
   std::size_t particle_count() const override { return 2; }
+  const ModelView& model() const override { return model_; }
   std::int64_t advance(std::int64_t steps) override {
     for (std::int64_t s = 0; s < steps; ++s) {
       if (clock_.step == fail_at) throw SimulationError("particle 1 at step " + std::to_string(clock_.step));
@@ -32,11 +37,16 @@ class CountingPhysics final : public PhysicsModule {
     advances.push_back(steps);
     return steps;
   }
+  // Holds what is asked for (positions, and empty contacts, near contacts and stress).
   const SnapshotView& snapshot(Needs needs) override {
+    view_ = SnapshotView{};
     view_.clock = clock_;
-    view_.provided = needs;
-    view_.ids = ids_;
-    view_.radii = radii_;
+    view_.set_model(model_);
+    view_.set_particles(ids_, radii_, species_);
+    if (needs.has(Need::positions)) view_.set_positions(positions_);
+    if (needs.has(Need::contacts)) view_.set_contacts({});
+    if (needs.has(Need::near_contacts)) view_.set_near_contacts({});
+    if (needs.has(Need::stress)) view_.set_stress(stress_);
     snapshot_needs.push_back(needs);
     return view_;
   }
@@ -52,6 +62,10 @@ class CountingPhysics final : public PhysicsModule {
   Clock clock_;
   std::vector<std::uint64_t> ids_;
   std::vector<double> radii_;
+  std::vector<std::uint8_t> species_;
+  std::vector<Vec3> positions_;
+  StressParts stress_;
+  ModelView model_;
   SnapshotView view_;
 };
 
@@ -60,7 +74,8 @@ class RecordingObserver final : public Observer {
   RecordingObserver(Needs needs, std::vector<std::int64_t>* steps) : needs_(needs), steps_(steps) {}
   Needs needs() const override { return needs_; }
   void observe(const SnapshotView& snapshot, Sink& sink) override {
-    EXPECT_TRUE(snapshot.provided.contains(needs_));
+    // Exactly its own needs, whatever the other due observers asked for.
+    EXPECT_EQ(snapshot.provided().bits(), needs_.bits());
     steps_->push_back(snapshot.clock.step);
     sink.append("value", static_cast<double>(snapshot.clock.step));
   }
@@ -148,6 +163,7 @@ class ScheduledStepPhysics final : public PhysicsModule {
   double timestep() const override { return dt_; }
   double shear_rate() const override { return 1.0; }
   std::size_t particle_count() const override { return 0; }
+  const ModelView& model() const override { return model_; }
   std::int64_t advance(std::int64_t steps) override {
     for (std::int64_t s = 0; s < steps; ++s) {
       ++clock_.step;
@@ -162,8 +178,9 @@ class ScheduledStepPhysics final : public PhysicsModule {
     return steps;
   }
   const SnapshotView& snapshot(Needs needs) override {
+    view_ = SnapshotView{};
     view_.clock = clock_;
-    view_.provided = needs;
+    if (needs.has(Need::contacts)) view_.set_contacts({});
     return view_;
   }
   void write_state(Sink&) const override {}
@@ -173,6 +190,7 @@ class ScheduledStepPhysics final : public PhysicsModule {
   std::function<double(std::int64_t)> dt_of_step_;
   double dt_ = 0.0;
   Clock clock_;
+  ModelView model_;
   SnapshotView view_;
 };
 
@@ -214,6 +232,67 @@ TEST(Scheduler, StrainEventsAndTheEndFollowAChangingStepSize) {
   EXPECT_EQ(seen, expected);
   EXPECT_EQ(outcome.final_clock.step, end_step);
   EXPECT_NEAR(outcome.final_clock.strain, 1.0, 1e-9);
+}
+
+// An observer that reads the positions (their mean height) but declares only the contacts: the
+// mistake the snapshot's accessors catch.
+class CarelessObserver final : public Observer {
+ public:
+  Needs needs() const override { return Need::contacts; }
+  void observe(const SnapshotView& snapshot, Sink& sink) override {
+    double height = 0.0;
+    for (const Vec3& x : snapshot.positions()) height += x.y();
+    sink.append("mean_height", height / static_cast<double>(snapshot.particle_count()));
+  }
+};
+
+TEST(Scheduler, AnObserverReadingWhatItDidNotAskForFailsTheRunNamingTheNeed) {
+  // "a" asks for the positions and is due at the same events, so the physics builds them: the
+  // careless observer must still not get them, and the run fails at its first event, with what
+  // was written before kept.
+  CountingPhysics physics(0.01, 1.0);
+  MemorySink root;
+  std::vector<std::int64_t> a_steps;
+  std::vector<ScheduledObserver> observers;
+  observers.push_back({"a", std::make_unique<RecordingObserver>(Need::positions, &a_steps), every_steps(30)});
+  observers.push_back({"careless", std::make_unique<CarelessObserver>(), every_steps(30)});
+  Scheduler scheduler(physics, std::move(observers), root, [&root] { root.flush(); });
+  scheduler.begin(RunInfo{});
+  const RunOutcome outcome = scheduler.run(RunLength{.steps = 100}, nullptr);
+  EXPECT_FALSE(outcome.completed);
+  EXPECT_FALSE(outcome.write_failed);  // the observer's mistake, not the output's
+  EXPECT_EQ(outcome.failure,
+            "observer 'careless': snapshot: positions were not requested (the observer's needs() lacks "
+            "Need::positions)");
+  EXPECT_EQ(outcome.final_clock.step, 30);
+  ASSERT_EQ(physics.snapshot_needs.size(), 1u);
+  EXPECT_TRUE(physics.snapshot_needs[0].has(Need::positions));  // built for "a"
+  EXPECT_EQ(a_steps, (std::vector<std::int64_t>{30}));
+  EXPECT_FALSE(root.child("careless").has_dataset("mean_height"));
+  Summary summary;
+  scheduler.finish(summary);  // end_run still runs after the failure
+  EXPECT_EQ(std::get<std::int64_t>(summary.entries().at("a.observations")), 1);
+}
+
+TEST(Scheduler, AnObserverThatAsksForWhatItReadsRuns) {
+  CountingPhysics physics(0.01, 1.0);
+  MemorySink root;
+  std::vector<ScheduledObserver> observers;
+  class Careful final : public Observer {
+   public:
+    Needs needs() const override { return Need::positions; }
+    void observe(const SnapshotView& snapshot, Sink& sink) override {
+      double height = 0.0;
+      for (const Vec3& x : snapshot.positions()) height += x.y();
+      sink.append("mean_height", height / static_cast<double>(snapshot.particle_count()));
+    }
+  };
+  observers.push_back({"careful", std::make_unique<Careful>(), every_steps(50)});
+  Scheduler scheduler(physics, std::move(observers), root, [&root] { root.flush(); });
+  scheduler.begin(RunInfo{});
+  const RunOutcome outcome = scheduler.run(RunLength{.steps = 100}, nullptr);
+  EXPECT_TRUE(outcome.completed) << outcome.failure;
+  EXPECT_EQ(root.child("careful").dataset("mean_height").values, (std::vector<double>{3.5, 3.5}));
 }
 
 }  // namespace

@@ -14,10 +14,10 @@ inline ForceNetwork network_of(std::size_t grains, const std::vector<ContactReco
   std::vector<std::uint64_t> ids(grains);
   for (std::size_t k = 0; k < grains; ++k) ids[k] = 100 + k;
   const std::vector<double> radii(grains, 1.0);
+  const std::vector<std::uint8_t> species(grains, 0);
   SnapshotView view;
-  view.ids = ids;
-  view.radii = radii;
-  view.contacts = contacts;
+  view.set_particles(ids, radii, species);
+  view.set_contacts(contacts);
   return build_force_network(view);
 }
 

@@ -13,10 +13,10 @@ TEST(ForceNetwork, OneVertexPerGrainOneEdgePerContact) {
   contacts[0] = {.i = 0, .j = 1, .normal_contact = 1.0};
   contacts[1] = {.i = 1, .j = 2, .normal_contact = 3.0};
   contacts[2] = {.i = 3, .j = 4, .normal_contact = 2.0};
+  const std::vector<std::uint8_t> species(6, 0);
   SnapshotView view;
-  view.ids = ids;
-  view.radii = radii;
-  view.contacts = contacts;
+  view.set_particles(ids, radii, species);
+  view.set_contacts(contacts);
 
   const ForceNetwork network = build_force_network(view);
   EXPECT_EQ(boost::num_vertices(network), 6u);

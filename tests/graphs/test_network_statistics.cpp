@@ -16,10 +16,10 @@ ForceNetwork triangle_with_pendant() {
   contacts[1] = {.i = 1, .j = 2, .normal_contact = 1.0};
   contacts[2] = {.i = 0, .j = 2, .normal_contact = 1.0};
   contacts[3] = {.i = 2, .j = 3, .normal_contact = 2.0};
+  const std::vector<std::uint8_t> species(5, 0);
   SnapshotView view;
-  view.ids = ids;
-  view.radii = radii;
-  view.contacts = contacts;
+  view.set_particles(ids, radii, species);
+  view.set_contacts(contacts);
   return build_force_network(view);
 }
 

@@ -24,11 +24,9 @@ TEST(ContactArchive, StoredSnapshotsReadBackExactly) {
   contacts[1] = {.i = 1, .j = 2, .branch = Vec3(1.1, 0.05, 0), .image = {1, -1, 0}, .normal_contact = 2.0,
                  .state = ContactState::sliding};
   SnapshotView view;
-  view.ids = ids;
-  view.radii = radii;
-  view.species = species;
-  view.positions = positions;
-  view.contacts = contacts;
+  view.set_particles(ids, radii, species);
+  view.set_positions(positions);
+  view.set_contacts(contacts);
   view.box.size = Vec3(5, 6, 7);
   view.box.shear_offset = 0.75;
   view.box.shear_rate = 1.0;
@@ -40,7 +38,7 @@ TEST(ContactArchive, StoredSnapshotsReadBackExactly) {
     writer.write(view, group);
     view.clock = {20, 0.2, 0.2};
     contacts.pop_back();
-    view.contacts = contacts;
+    view.set_contacts(contacts);
     writer.write(view, group);
     EXPECT_EQ(writer.kept(), 2);
   }
@@ -49,20 +47,25 @@ TEST(ContactArchive, StoredSnapshotsReadBackExactly) {
   const ArchivedSnapshot first = ArchivedSnapshot::read(input, "/net", 0);
   const SnapshotView a = first.view();
   EXPECT_EQ(a.clock.step, 10);
-  EXPECT_EQ(std::vector<std::uint64_t>(a.ids.begin(), a.ids.end()), ids);
-  EXPECT_EQ(a.species[2], 1);
-  EXPECT_EQ(a.positions[2], positions[2]);
+  EXPECT_EQ(std::vector<std::uint64_t>(a.ids().begin(), a.ids().end()), ids);
+  EXPECT_EQ(a.species()[2], 1);
+  EXPECT_EQ(a.positions()[2], positions[2]);
   EXPECT_EQ(a.box.size, Vec3(5, 6, 7));
   EXPECT_EQ(a.box.shear_offset, 0.75);
-  ASSERT_EQ(a.contacts.size(), 2u);
-  EXPECT_EQ(a.contacts[1].image, (std::array<std::int32_t, 3>{1, -1, 0}));
-  EXPECT_EQ(a.contacts[1].state, ContactState::sliding);
-  EXPECT_EQ(a.contacts[0].tangential, Vec3(0, 0.1, 0));
-  EXPECT_EQ(a.contacts[0].normal_total(), 1.75);
-  EXPECT_DOUBLE_EQ(a.contacts[0].overlap, 0.1);  // a_i + a_j - |branch|
+  EXPECT_EQ(a.box.shear_rate, 1.0);
+  ASSERT_EQ(a.contacts().size(), 2u);
+  EXPECT_EQ(a.contacts()[1].image, (std::array<std::int32_t, 3>{1, -1, 0}));
+  EXPECT_EQ(a.contacts()[1].state, ContactState::sliding);
+  EXPECT_EQ(a.contacts()[0].tangential, Vec3(0, 0.1, 0));
+  EXPECT_EQ(a.contacts()[0].normal_total(), 1.75);
+  EXPECT_DOUBLE_EQ(a.contacts()[0].overlap, 0.1);  // a_i + a_j - |branch|
+  // Positions and contacts are all an archive holds: no velocities, no stress, no model.
+  EXPECT_THROW((void)a.velocities(), UnrequestedSnapshotData);
+  EXPECT_THROW((void)a.stress(), UnrequestedSnapshotData);
+  EXPECT_FALSE(a.has_model());
   const ArchivedSnapshot last = ArchivedSnapshot::read(input, "/net", -1);
   EXPECT_EQ(last.index(), 1);
-  EXPECT_EQ(last.view().contacts.size(), 1u);
+  EXPECT_EQ(last.view().contacts().size(), 1u);
   EXPECT_THROW((void)ArchivedSnapshot::read(input, "/net", 2), std::runtime_error);
   EXPECT_THROW((void)ArchivedSnapshot::read(input, "/nothing", -1), std::runtime_error);
   std::filesystem::remove(path);

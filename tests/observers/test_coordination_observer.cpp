@@ -113,11 +113,12 @@ TEST(CoordinationObserver, RecordsZAsTwiceTheContactsOverN) {
   CoordinationObserver observer = make_observer("{rattler_threshold: 2}");
   const std::vector<std::uint64_t> ids{0, 1, 2, 3};
   const std::vector<double> radii(4, 0.5);
+  const std::vector<std::uint8_t> species(4, 0);
   const auto contacts = pairs({{0, 1}, {1, 2}, {2, 0}});  // a triangle and one rattler
   SnapshotView view;
-  view.ids = ids;
-  view.radii = radii;
-  view.contacts = contacts;
+  view.set_particles(ids, radii, species);
+  view.set_contacts(contacts);
+  view.set_near_contacts({});
   MemorySink sink;
   observer.observe(view, sink);
   EXPECT_DOUBLE_EQ(sink.dataset("Z").values.at(0), 2.0 * 3 / 4);
@@ -125,7 +126,7 @@ TEST(CoordinationObserver, RecordsZAsTwiceTheContactsOverN) {
   EXPECT_DOUBLE_EQ(sink.dataset("rattler_fraction").values.at(0), 0.25);
   // No near contacts in the view: Z_within_gap_min is Z.
   EXPECT_DOUBLE_EQ(sink.dataset("Z_within_gap_min").values.at(0), 1.5);
-  // Without species in the view, everyone is species 0.
+  // One species: Z_s0_s0 is Z.
   EXPECT_DOUBLE_EQ(sink.dataset("Z_s0_s0").values.at(0), 1.5);
   EXPECT_FALSE(sink.has_dataset("Z_s0_s1"));
 
@@ -143,11 +144,11 @@ TEST(CoordinationObserver, NearContactsCountOnlyInZWithinGapMin) {
   const std::vector<double> radii(4, 0.5);
   const auto contacts = pairs({{0, 1}});
   const auto near = pairs({{1, 2}, {2, 3}});
+  const std::vector<std::uint8_t> species(4, 0);
   SnapshotView view;
-  view.ids = ids;
-  view.radii = radii;
-  view.contacts = contacts;
-  view.near_contacts = near;
+  view.set_particles(ids, radii, species);
+  view.set_contacts(contacts);
+  view.set_near_contacts(near);
   MemorySink sink;
   observer.observe(view, sink);
   EXPECT_DOUBLE_EQ(sink.dataset("Z").values.at(0), 0.5);
@@ -160,10 +161,9 @@ TEST(CoordinationObserver, WritesStatesSpeciesPairsAndTheDistribution) {
   const std::vector<double> radii{0.5, 0.5, 0.5, 0.7, 0.7};
   const auto contacts = mixed_contacts();
   SnapshotView view;
-  view.ids = ids;
-  view.radii = radii;
-  view.species = mixed_species;
-  view.contacts = contacts;
+  view.set_particles(ids, radii, mixed_species);
+  view.set_contacts(contacts);
+  view.set_near_contacts({});
   MemorySink sink;
   observer.begin_run(RunInfo{}, sink);
   EXPECT_EQ(sink.dataset("contact_number").shape, (std::vector<std::size_t>{4}));
@@ -184,7 +184,7 @@ TEST(CoordinationObserver, WritesStatesSpeciesPairsAndTheDistribution) {
   EXPECT_EQ(f.values, (std::vector<double>{0.0, 0.2, 0.6, 0.2}));
 
   // A second snapshot without contacts: everyone in bin 0. The mean over both is the average.
-  view.contacts = {};
+  view.set_contacts({});
   observer.observe(view, sink);
   Summary summary;
   observer.end_run(sink, summary, "coordination");
@@ -203,12 +203,12 @@ TEST(CoordinationObserver, RefusesASnapshotWithAnotherNumberOfSpecies) {
   const std::vector<std::uint8_t> two{0, 1};
   const std::vector<std::uint8_t> one{0, 0};
   SnapshotView view;
-  view.ids = ids;
-  view.radii = radii;
-  view.species = two;
+  view.set_particles(ids, radii, two);
+  view.set_contacts({});
+  view.set_near_contacts({});
   MemorySink sink;
   observer.observe(view, sink);
-  view.species = one;
+  view.set_particles(ids, radii, one);
   EXPECT_THROW(observer.observe(view, sink), std::logic_error);
 }
 

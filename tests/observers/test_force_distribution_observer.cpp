@@ -32,19 +32,27 @@ ContactRecord contact(double normal_contact, double normal_lubrication = 0.0, Ve
                        .state = state};
 }
 
+// A run whose contacts have friction (mu = 0.5): the tangential datasets exist.
+RunInfo frictional_run() {
+  RunInfo run;
+  run.model.friction = FrictionLaw{.friction = 0.5};
+  run.model.force_terms = {"contact"};
+  return run;
+}
+
 // Feeds snapshots of the given contact lists through one observer, begin to end.
 struct ObservedRun {
   MemorySink sink;
   Summary summary;
 
   ObservedRun(const std::string& params, const std::vector<std::vector<ContactRecord>>& snapshots,
-              const RunInfo& run = RunInfo{}, const std::vector<ContactRecord>& near_contacts = {}) {
+              const RunInfo& run = frictional_run(), const std::vector<ContactRecord>& near_contacts = {}) {
     ForceDistributionObserver observer(observer_settings(params));
     observer.begin_run(run, sink);
     for (const auto& contacts : snapshots) {
       SnapshotView view;
-      view.contacts = contacts;
-      view.near_contacts = near_contacts;
+      view.set_contacts(contacts);
+      view.set_near_contacts(near_contacts);
       observer.observe(view, sink);
     }
     observer.end_run(sink, summary, "force_distribution");
@@ -115,11 +123,11 @@ TEST(ForceDistributionObserver, PairsWithinGapMinAddTheNearContactsWithTheirLubr
   // only the contacts: <F_n> = 3, theta = 2/3, 4/3.
   const std::vector<ContactRecord> contacts{contact(2.0), contact(4.0)};
   const std::vector<ContactRecord> near{contact(0.0, 0.0), contact(0.0, 2.0)};
-  const ObservedRun with("{bins: 4, theta_max: 4, pairs: within_gap_min}", {contacts}, RunInfo{}, near);
+  const ObservedRun with("{bins: 4, theta_max: 4, pairs: within_gap_min}", {contacts}, frictional_run(), near);
   expect_all_near(with.values("pdf"), {0.25, 0.5, 0.25, 0.0});
   EXPECT_DOUBLE_EQ(with.values("contacts").at(0), 4.0);
   EXPECT_DOUBLE_EQ(with.values("mean_normal_force").at(0), 2.0);
-  const ObservedRun without("{bins: 4, theta_max: 4}", {contacts}, RunInfo{}, near);
+  const ObservedRun without("{bins: 4, theta_max: 4}", {contacts}, frictional_run(), near);
   expect_all_near(without.values("pdf"), {0.5, 0.5, 0.0, 0.0});
   EXPECT_DOUBLE_EQ(without.values("contacts").at(0), 2.0);
 }
@@ -235,6 +243,7 @@ TEST(ForceDistributionObserver, TangentialDistributionOfTheFrictionalSnapshotsOn
 }
 
 TEST(ForceDistributionObserver, AFrictionlessSceneWritesNoTangentialDatasets) {
+  // The model says so (the contact term's law with mu = 0), as a scene with forces.contact: {} makes it.
   Registry registry;
   physics::register_components(registry);
   register_builtin_observers(registry);
@@ -242,12 +251,18 @@ TEST(ForceDistributionObserver, AFrictionlessSceneWritesNoTangentialDatasets) {
       YAML::Load("{run: {steps: 1}, particles: {count: 10}, volume_fraction: 0.1, forces: {contact: {}}}"),
       scene_schema(registry));
   RunInfo info;
-  info.scene = &scene;
-  const ObservedRun run("{bins: 2, theta_max: 2}", {{contact(1.0)}}, info);
-  EXPECT_TRUE(run.sink.has_dataset("pdf_mean"));
-  EXPECT_FALSE(run.sink.has_dataset("tangential_pdf"));
-  EXPECT_FALSE(run.sink.has_dataset("tangential_pdf_mean"));
-  EXPECT_FALSE(run.sink.has_dataset("tangential_bin_edges"));
+  info.model = registry.make_physics(scene)->model();
+  ASSERT_TRUE(info.model.friction);
+  EXPECT_FALSE(info.model.friction->frictional());
+  RunInfo without_contacts;  // no term owns contacts (a model of drag alone)
+  without_contacts.model.force_terms = {"drag"};
+  for (const RunInfo& run_info : {info, without_contacts}) {
+    const ObservedRun run("{bins: 2, theta_max: 2}", {{contact(1.0)}}, run_info);
+    EXPECT_TRUE(run.sink.has_dataset("pdf_mean"));
+    EXPECT_FALSE(run.sink.has_dataset("tangential_pdf"));
+    EXPECT_FALSE(run.sink.has_dataset("tangential_pdf_mean"));
+    EXPECT_FALSE(run.sink.has_dataset("tangential_bin_edges"));
+  }
 }
 
 TEST(ForceDistributionObserver, ASnapshotWithoutContactsRecordsZeroContactsAndIsNotAveraged) {

@@ -17,6 +17,7 @@ Settings params(const std::string& yaml) {
 struct TrianglePendant {
   std::vector<std::uint64_t> ids{0, 1, 2, 3, 4};
   std::vector<double> radii = std::vector<double>(5, 0.5);
+  std::vector<std::uint8_t> species = std::vector<std::uint8_t>(5, 0);
   std::vector<Vec3> positions{{0, 0, 0}, {1, 0, 0}, {0.5, 0.8, 0}, {0.5, 1.8, 0}, {4, 4, 4}};
   std::vector<ContactRecord> contacts{{.i = 0, .j = 1, .normal_contact = 4.0},
                                       {.i = 1, .j = 2, .normal_contact = 1.0},
@@ -24,10 +25,9 @@ struct TrianglePendant {
                                       {.i = 2, .j = 3, .normal_contact = 2.0}};
   SnapshotView view() const {
     SnapshotView v;
-    v.ids = ids;
-    v.radii = radii;
-    v.positions = positions;
-    v.contacts = contacts;
+    v.set_particles(ids, radii, species);
+    v.set_positions(positions);
+    v.set_contacts(contacts);
     v.box.size = Vec3(10, 10, 10);
     return v;
   }

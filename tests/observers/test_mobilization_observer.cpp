@@ -39,19 +39,23 @@ class MobilizationScene : public ::testing::Test {
     return settings;
   }
 
+  // The model a scene with these contact keys gives (the physics', built from the scene).
+  ModelView model(const std::string& contact_keys) const {
+    return registry_.make_physics(scene(base_ + "forces: {contact: " + contact_keys + "}\n"))->model();
+  }
+
   // The observer's series after one snapshot of `contacts` in a scene with these contact keys.
   MemorySink observe(const std::string& contact_keys, const std::vector<ContactRecord>& contacts,
                      const std::string& params = "{}") const {
-    const Settings settings = scene(base_ + "forces: {contact: " + contact_keys + "}\n");
     MobilizationObserver observer(
         SettingsBuilder("test", ".").build(YAML::Load(params), *MobilizationObserver::info().schema));
     RunInfo info;
-    info.scene = &settings;
+    info.model = model(contact_keys);
     MemorySink sink;
     observer.begin_run(info, sink);
     SnapshotView view;
-    view.radii = radii_;
-    view.contacts = contacts;
+    view.set_particles(ids_, radii_, species_);
+    view.set_contacts(contacts);
     observer.observe(view, sink);
     return sink;
   }
@@ -60,13 +64,15 @@ class MobilizationScene : public ::testing::Test {
 
   Registry registry_;
   const std::string base_ = "run: {steps: 1}\nparticles: {count: 10}\nvolume_fraction: 0.1\n";
+  const std::vector<std::uint64_t> ids_{0, 1, 2};
   const std::vector<double> radii_{0.7, 0.5, 0.7};
+  const std::vector<std::uint8_t> species_{1, 0, 1};
 };
 
 TEST(CountMobilization, AtJustBelowAndAboveTheFullCap) {
   // mu = 0.5, load 2: cap 1. At the cap and above it count, 1 - 1e-3 below does not at the
   // default tolerance, but does at tolerance 1e-2.
-  const CoulombLimit limit{.friction = 0.5};
+  const FrictionLaw limit{.friction = 0.5};
   const std::vector<ContactRecord> contacts{contact(2.0, 1.0), contact(2.0, 1.0 - 1e-3), contact(2.0, 1.0 + 1e-3)};
   const MobilizationCounts strict = count_mobilization(contacts, limit, 1e-6);
   EXPECT_EQ(strict.contacts, 3u);
@@ -79,8 +85,8 @@ TEST(CountMobilization, AtJustBelowAndAboveTheFullCap) {
 TEST(CountMobilization, TheReducedCapSubtractsTheCriticalLoad) {
   // mu = 0.5, F_CLM = 1, load 3: the reduced cap is 0.5 (3 - 1) = 1, the full cap 1.5.
   const std::vector<ContactRecord> contacts{contact(3.0, 1.0), contact(3.0, 1.5), contact(3.0, 0.9)};
-  const CoulombLimit reduced{.friction = 0.5, .critical_load = 1.0, .reduced_cap = true};
-  const CoulombLimit full{.friction = 0.5, .critical_load = 1.0, .reduced_cap = false};
+  const FrictionLaw reduced{.friction = 0.5, .critical_load = 1.0, .cap = FrictionCap::reduced};
+  const FrictionLaw full{.friction = 0.5, .critical_load = 1.0, .cap = FrictionCap::full};
   EXPECT_EQ(count_mobilization(contacts, reduced, 1e-6).mobilized, 2u);  // 1.0 and 1.5 reach 1
   EXPECT_EQ(count_mobilization(contacts, full, 1e-6).mobilized, 1u);     // only 1.5 reaches 1.5
   EXPECT_EQ(count_mobilization(contacts, full, 1e-6).frictional, 3u);
@@ -90,7 +96,7 @@ TEST(CountMobilization, FrictionActsOnlyAboveTheCriticalLoad) {
   // F_CLM = 1: loads 0.5 and exactly 1 are frictionless (|F_n| > F_CLM is strict); 1.5 and a
   // dashpot-dominated contact with F^C_n = -2 (|F_n| = 2) have friction. F_t = 0 below the
   // threshold, as the physics sets it, and that zero is not "at the cap".
-  const CoulombLimit limit{.friction = 0.5, .critical_load = 1.0};
+  const FrictionLaw limit{.friction = 0.5, .critical_load = 1.0};
   const std::vector<ContactRecord> contacts{contact(0.5, 0.0, ContactState::frictionless),
                                             contact(1.0, 0.0, ContactState::frictionless),
                                             contact(1.5, 0.75, ContactState::sliding),
@@ -104,12 +110,12 @@ TEST(CountMobilization, FrictionActsOnlyAboveTheCriticalLoad) {
 
 TEST(CountMobilization, HugeFrictionMobilizesNothingAndNoFrictionHasNoFrictionalContacts) {
   const std::vector<ContactRecord> contacts{contact(1.0, 0.3), contact(2.0, 5.0)};
-  const MobilizationCounts huge = count_mobilization(contacts, CoulombLimit{.friction = 1e12}, 1e-6);
+  const MobilizationCounts huge = count_mobilization(contacts, FrictionLaw{.friction = 1e12}, 1e-6);
   EXPECT_EQ(huge.frictional, 2u);
   EXPECT_EQ(huge.mobilized, 0u);
   // mu = 0: the cap is 0 and F_t = 0, but a contact without friction is never mobilized.
   const std::vector<ContactRecord> dry{contact(1.0, 0.0, ContactState::frictionless)};
-  const MobilizationCounts none = count_mobilization(dry, CoulombLimit{}, 1e-6);
+  const MobilizationCounts none = count_mobilization(dry, FrictionLaw{}, 1e-6);
   EXPECT_EQ(none.frictional, 0u);
   EXPECT_EQ(none.mobilized, 0u);
 }
@@ -131,6 +137,8 @@ TEST_F(MobilizationScene, RecordsTheFractionsAndTheOnsetStress) {
   EXPECT_DOUBLE_EQ(std::get<double>(sink.attribute("smallest_diameter")), 1.0);
   EXPECT_DOUBLE_EQ(std::get<double>(sink.attribute("onset_stress")), 1.0 / (1.5 * std::numbers::pi));
   EXPECT_EQ(std::get<std::string>(sink.attribute("cap")), "reduced");
+  EXPECT_DOUBLE_EQ(std::get<double>(sink.attribute("friction")), 0.5);
+  EXPECT_DOUBLE_EQ(std::get<double>(sink.attribute("critical_load")), 1.0);
 
   // The full caps mu |F_n| = 1.5 (load 3) and 1 (load 2) are reached by no contact.
   const MemorySink full = observe("{friction: 0.5, critical_load: 1}", contacts);
@@ -141,21 +149,20 @@ TEST_F(MobilizationScene, RecordsTheFractionsAndTheOnsetStress) {
 }
 
 TEST_F(MobilizationScene, SummaryHasTheSteadyMeans) {
-  const Settings settings = scene(base_ + "forces: {contact: {friction: 0.5}}\n");
   MobilizationObserver observer(SettingsBuilder("test", ".").build(YAML::Load("{}"), *MobilizationObserver::info().schema));
   RunInfo info;
-  info.scene = &settings;
+  info.model = model("{friction: 0.5}");
   MemorySink sink;
   observer.begin_run(info, sink);
   // Load 2, cap 1: snapshot A half mobilized, snapshot B none, snapshot C no contacts (NaN, left out).
   const std::vector<ContactRecord> a{contact(2.0, 1.0), contact(2.0, 0.5)};
   const std::vector<ContactRecord> b{contact(2.0, 0.5)};
-  for (const auto* contacts : {&a, &b}) {
+  const std::vector<ContactRecord> none;
+  for (const auto* contacts : {&a, &b, &none}) {
     SnapshotView view;
-    view.contacts = *contacts;
+    view.set_contacts(*contacts);
     observer.observe(view, sink);
   }
-  observer.observe(SnapshotView{}, sink);
   EXPECT_TRUE(std::isnan(sink.dataset("mobilized_fraction").values.at(2)));
   Summary summary;
   observer.end_run(sink, summary, "mobilization");
@@ -171,16 +178,19 @@ TEST_F(MobilizationScene, ASceneWithoutContactsIsRefused) {
     (void)scene(base_ + "forces: {drag: {}}\nobservers: [{type: coordination, every: {steps: 1}}, {type: mobilization, every: {steps: 1}}]\n");
     FAIL() << "expected a ConfigError";
   } catch (const ConfigError& error) {
+    // The registry's check of the observer's requires_force_terms, not the observer reading force keys.
     EXPECT_EQ(error.key_path(), "observers[1].type");
-    EXPECT_NE(std::string(error.what()).find("forces.contact"), std::string::npos) << error.what();
+    EXPECT_EQ(error.expected(), "a scene with forces.contact (a mobilization observer reads the contact term)");
+    EXPECT_EQ(error.got(), "no forces.contact");
   }
   EXPECT_NO_THROW((void)scene(base_ + "forces: {contact: {}}\nobservers: [{type: mobilization, every: {steps: 1}}]\n"));
-  // Without the scene check (a caller that skipped it), begin_run refuses as well.
+  // Without the scene check (a caller that skipped it), begin_run refuses a model without contacts as well.
   const Settings settings = SettingsBuilder("scene.yaml", ".").build(YAML::Load(base_ + "forces: {drag: {}}\n"),
                                                                      scene_schema(registry_));
   MobilizationObserver observer(SettingsBuilder("test", ".").build(YAML::Load("{}"), *MobilizationObserver::info().schema));
   RunInfo info;
-  info.scene = &settings;
+  info.model = registry_.make_physics(settings)->model();
+  EXPECT_FALSE(info.model.friction);
   MemorySink sink;
   EXPECT_THROW(observer.begin_run(info, sink), std::runtime_error);
 }
@@ -197,12 +207,18 @@ TEST_F(MobilizationScene, AgreesWithThePhysicsStateFlagsInAShearedFrictionalPack
         "flow: {shear_rate: 1.0, stokes_number: 0.1}\n"
         "forces: {contact: {stiffness: 1.0e4, friction: 0.5, critical_load: 5, cap: " + cap + "}, drag: {}}\n");
     const auto physics = registry_.make_physics(settings);
-    const CoulombLimit limit = CoulombLimit::from_scene(settings);
+    // The law the physics says it applies (the one the observer gets), and it is the scene's.
+    ASSERT_TRUE(physics->model().friction) << cap;
+    const FrictionLaw limit = *physics->model().friction;
+    EXPECT_EQ(limit.friction, 0.5);
+    EXPECT_EQ(limit.critical_load, 5.0);
+    EXPECT_EQ(friction_cap_name(limit.cap), cap);
     MobilizationCounts total;
     for (int snapshot = 0; snapshot < 3; ++snapshot) {
       physics->advance(300);
       const SnapshotView& view = physics->snapshot(Need::contacts);
-      const MobilizationCounts counts = count_mobilization(view.contacts, limit, 1e-6);
+      EXPECT_EQ(&view.model(), &physics->model());
+      const MobilizationCounts counts = count_mobilization(view.contacts(), limit, 1e-6);
       EXPECT_EQ(counts.frictional, counts.sticking + counts.sliding) << cap;
       EXPECT_GE(counts.mobilized, counts.sliding) << cap;
       total.contacts += counts.contacts;

@@ -15,6 +15,23 @@ RheologyObserver make_observer() {
   return RheologyObserver(settings);
 }
 
+// A view holding what the observer asks for: the stress and the contacts (none), in a model of
+// this shear rate and fluid viscosity.
+SnapshotView stress_view(const StressParts& parts, const ModelView& model) {
+  SnapshotView view;
+  view.set_model(model);
+  view.set_stress(parts);
+  view.set_contacts({});
+  return view;
+}
+
+ModelView model_of(double shear_rate, double fluid_viscosity = 1.0) {
+  ModelView model;
+  model.shear_rate = shear_rate;
+  model.fluid_viscosity = fluid_viscosity;
+  return model;
+}
+
 const Summary::Mean& mean_of(const Summary& summary, const std::string& key) {
   return std::get<Summary::Mean>(summary.entries().at(key));
 }
@@ -26,10 +43,8 @@ TEST(RheologyObserver, SplitsTheViscosityIntoItsParts) {
   parts.lubrication(0, 1) = parts.lubrication(1, 0) = 0.5;
   parts.solvent(0, 1) = parts.solvent(1, 0) = 0.25;  // 2 eta_f E_xy = eta_f gdot
   parts.kinetic(0, 1) = parts.kinetic(1, 0) = -0.125;
-  SnapshotView view;
-  view.fluid_viscosity = 0.5;
-  view.box.shear_rate = 0.5;  // eta_f gdot = 0.25
-  view.stress = &parts;
+  const ModelView model = model_of(0.5, 0.5);  // eta_f gdot = 0.25
+  const SnapshotView view = stress_view(parts, model);
   MemorySink sink;
   observer.observe(view, sink);
 
@@ -54,8 +69,8 @@ TEST(RheologyObserver, WritesTheSixComponentsOfEveryPartInTheDocumentedOrder) {
   parts.stresslet(0, 1) = parts.stresslet(1, 0) = 0.5;
   parts.solvent(0, 1) = parts.solvent(1, 0) = 0.25;
   parts.kinetic << -7.0, 0.0, 0.0, 0.0, -8.0, 0.0, 0.0, 0.0, -9.0;
-  SnapshotView view;
-  view.stress = &parts;
+  const ModelView model = model_of(0.0);
+  const SnapshotView view = stress_view(parts, model);
   MemorySink sink;
   observer.begin_run(RunInfo{}, sink);
   observer.observe(view, sink);
@@ -80,8 +95,8 @@ TEST(RheologyObserver, ParticlePressureLeavesTheSolventOut) {
   parts.contact = -Mat3::Identity();        // p = 1
   parts.kinetic = -0.5 * Mat3::Identity();  // p = 0.5
   parts.solvent = -4.0 * Mat3::Identity();  // not a particle stress (traceless in the model, but not here)
-  SnapshotView view;
-  view.stress = &parts;
+  const ModelView model = model_of(0.0);
+  const SnapshotView view = stress_view(parts, model);
   MemorySink sink;
   observer.observe(view, sink);
   EXPECT_DOUBLE_EQ(sink.dataset("particle_pressure").values.at(0), 1.5);
@@ -91,9 +106,8 @@ TEST(RheologyObserver, WithoutFlowThereIsNoViscosity) {
   RheologyObserver observer = make_observer();
   StressParts parts;
   parts.contact(0, 1) = parts.contact(1, 0) = 1.0;
-  SnapshotView view;
-  view.box.shear_rate = 0.0;
-  view.stress = &parts;
+  const ModelView model = model_of(0.0);
+  const SnapshotView view = stress_view(parts, model);
   MemorySink sink;
   observer.observe(view, sink);
   Summary summary;
@@ -121,12 +135,12 @@ TEST(RheologyObserver, OverlapsAreInUnitsOfTheSmallDiameter) {
 
   RheologyObserver observer = make_observer();
   StressParts parts;
-  SnapshotView view;
+  const ModelView model = model_of(1.0);
+  SnapshotView view = stress_view(parts, model);
   const std::vector<std::uint64_t> ids{0, 1, 2};
-  view.ids = ids;
-  view.radii = radii;
-  view.contacts = chain;
-  view.stress = &parts;
+  const std::vector<std::uint8_t> species{0, 1, 0};
+  view.set_particles(ids, radii, species);
+  view.set_contacts(chain);
   MemorySink sink;
   observer.observe(view, sink);
   EXPECT_DOUBLE_EQ(sink.dataset("max_overlap").values.at(0), 0.03);
@@ -134,7 +148,7 @@ TEST(RheologyObserver, OverlapsAreInUnitsOfTheSmallDiameter) {
 
   // A snapshot without contacts: nothing overlaps (max 0); the mean is undefined, written as
   // NaN so the series stays aligned with the strain axis, and left out of the steady mean.
-  view.contacts = {};
+  view.set_contacts({});
   observer.observe(view, sink);
   EXPECT_EQ(sink.dataset("max_overlap").values.at(1), 0.0);
   EXPECT_TRUE(std::isnan(sink.dataset("mean_overlap").values.at(1)));
@@ -154,9 +168,8 @@ TEST(RheologyObserver, SummaryHasTheMeanAndBlockedErrorOfEverySeriesAndComponent
     StressParts parts;
     parts.contact(0, 1) = parts.contact(1, 0) = xy;
     parts.contact(2, 2) = -xy;
-    SnapshotView view;
-    view.box.shear_rate = 1.0;
-    view.stress = &parts;
+    const ModelView model = model_of(1.0);
+    const SnapshotView view = stress_view(parts, model);
     observer.observe(view, sink);
   }
   Summary summary;

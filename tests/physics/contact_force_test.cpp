@@ -42,7 +42,7 @@ CollisionResult collide(double v1, double v2, double damping, double dt) {
   bool touched = false;
   for (int s = 0; s < 100000; ++s) {
     module.advance(1);
-    const bool touching = !module.snapshot(Need::contacts).contacts.empty();
+    const bool touching = !module.snapshot(Need::contacts).contacts().empty();
     touching_steps += touching ? 1 : 0;
     touched = touched || touching;
     if (touched && !touching) break;
@@ -108,7 +108,7 @@ TEST(ContactForce, ARestitutionGivesEveryPairThatRestitutionWhateverItsMassesAnd
       bool touched = false;
       for (int s = 0; s < 100000; ++s) {
         module.advance(1);
-        const bool touching = !module.snapshot(Need::contacts).contacts.empty();
+        const bool touching = !module.snapshot(Need::contacts).contacts().empty();
         touched = touched || touching;
         if (touched && !touching) break;
       }

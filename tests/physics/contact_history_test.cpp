@@ -191,7 +191,7 @@ TEST(ContactHistory, TrajectoryDoesNotDependOnWhenTheNeighbourListIsRebuilt) {
   for (int block = 0; block < 10; ++block) {
     wide->advance(50);
     narrow->advance(50);
-    for (const ContactRecord& c : narrow->snapshot(Need::contacts).contacts) {
+    for (const ContactRecord& c : narrow->snapshot(Need::contacts).contacts()) {
       sticking_seen += c.state == ContactState::sticking && c.tangential != Vec3::Zero();
     }
   }
@@ -248,11 +248,11 @@ TEST(ContactHistory, StickingSpringKeepsItsStretchThroughALeesEdwardsCrossing) {
     middle->advance(1);
     crossing->advance(1);
     const SnapshotView& reference = middle->snapshot(Need::contacts);
-    ASSERT_EQ(reference.contacts.size(), 1u);
-    const ContactRecord expected = reference.contacts[0];
+    ASSERT_EQ(reference.contacts().size(), 1u);
+    const ContactRecord expected = reference.contacts()[0];
     const SnapshotView& view = crossing->snapshot(Need::contacts);
-    ASSERT_EQ(view.contacts.size(), 1u);
-    const ContactRecord& got = view.contacts[0];
+    ASSERT_EQ(view.contacts().size(), 1u);
+    const ContactRecord& got = view.contacts()[0];
     ASSERT_EQ(got.state, ContactState::sticking) << "step " << s;
     ASSERT_LT((got.tangential - expected.tangential).norm(), 1e-9 * expected.tangential.norm()) << "step " << s;
     if (images.empty() || images.back() != got.image[1]) images.push_back(got.image[1]);
@@ -265,7 +265,7 @@ TEST(ContactHistory, StickingSpringKeepsItsStretchThroughALeesEdwardsCrossing) {
   const double k_t = (2.0 / 7.0) * 1e4;
   const double omega = std::sqrt(7.0 * k_t / (heavy * std::numbers::pi / 6.0));
   const double expected = k_t * (0.01 / omega) * std::sin(omega * 0.5);
-  const double f_t = crossing->snapshot(Need::contacts).contacts[0].tangential.norm();
+  const double f_t = crossing->snapshot(Need::contacts).contacts()[0].tangential.norm();
   EXPECT_NEAR(f_t, expected, 0.02 * expected);
 }
 
@@ -306,7 +306,7 @@ TEST_F(FrictionScene, RestartFromFinalContinuesTheSprings) {
   const std::string forces = "forces: {contact: {friction: 1}}\n";
   auto first = make_dem_module(scene(two_spheres + explicit_pair + forces));
   first->advance(200);
-  const ContactRecord before = first->snapshot(Need::contacts).contacts[0];
+  const ContactRecord before = first->snapshot(Need::contacts).contacts()[0];
   ASSERT_EQ(before.state, ContactState::sticking);
   ASSERT_GT(before.tangential.norm(), 1.0);
 
@@ -327,14 +327,14 @@ TEST_F(FrictionScene, RestartFromFinalContinuesTheSprings) {
   }
   const std::string restart = two_spheres + "particles: {from: " + path + ", density: 10000}\n";
   auto second = make_dem_module(scene(restart + forces));
-  const ContactRecord resumed = second->snapshot(Need::contacts).contacts[0];
+  const ContactRecord resumed = second->snapshot(Need::contacts).contacts()[0];
   EXPECT_EQ(resumed.state, ContactState::sticking);
   EXPECT_LT((resumed.tangential - before.tangential).norm(), 1e-14 * before.tangential.norm());
 
   first->advance(200);
   second->advance(200);
-  const ContactRecord a = first->snapshot(Need::contacts).contacts[0];
-  const ContactRecord b = second->snapshot(Need::contacts).contacts[0];
+  const ContactRecord a = first->snapshot(Need::contacts).contacts()[0];
+  const ContactRecord b = second->snapshot(Need::contacts).contacts()[0];
   EXPECT_GT((a.tangential - before.tangential).norm(), 0.1 * before.tangential.norm());  // it moved on
   EXPECT_LT((a.tangential - b.tangential).norm(), 1e-10 * a.tangential.norm());
   for (std::size_t k = 0; k < 2; ++k) {
@@ -343,8 +343,8 @@ TEST_F(FrictionScene, RestartFromFinalContinuesTheSprings) {
 
   // A frictionless scene started from the same file ignores the springs.
   auto dry = make_dem_module(scene(restart + "forces: {contact: {}}\n"));
-  EXPECT_EQ(dry->snapshot(Need::contacts).contacts[0].tangential, Vec3::Zero());
-  EXPECT_EQ(dry->snapshot(Need::contacts).contacts[0].state, ContactState::frictionless);
+  EXPECT_EQ(dry->snapshot(Need::contacts).contacts()[0].tangential, Vec3::Zero());
+  EXPECT_EQ(dry->snapshot(Need::contacts).contacts()[0].state, ContactState::frictionless);
   MemorySink sink;
   dry->write_state(sink);
   EXPECT_EQ(sink.child("contacts").dataset("id_i").shape, (std::vector<std::size_t>{0}));

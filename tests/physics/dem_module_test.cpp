@@ -68,13 +68,13 @@ TEST(DemModule, ListedContactsAreExactlyTheOverlappingPairsWhileShearing) {
     module->advance(1);
     const SnapshotView& view = module->snapshot(Need::contacts | Need::positions);
     std::size_t overlapping = 0;
-    for (std::size_t i = 0; i < view.positions.size(); ++i) {
-      for (std::size_t j = i + 1; j < view.positions.size(); ++j) {
-        const double touching = view.radii[i] + view.radii[j];
-        overlapping += module->box().minimum_image(view.positions[i], view.positions[j]).branch.norm() < touching;
+    for (std::size_t i = 0; i < view.positions().size(); ++i) {
+      for (std::size_t j = i + 1; j < view.positions().size(); ++j) {
+        const double touching = view.radii()[i] + view.radii()[j];
+        overlapping += module->box().minimum_image(view.positions()[i], view.positions()[j]).branch.norm() < touching;
       }
     }
-    ASSERT_EQ(view.contacts.size(), overlapping) << "step " << view.clock.step;
+    ASSERT_EQ(view.contacts().size(), overlapping) << "step " << view.clock.step;
   }
   EXPECT_GT(module->neighbour_list()->builds(), 2);
 }
@@ -100,14 +100,44 @@ TEST(DemModule, SnapshotsDoNotChangeTheTrajectory) {
 TEST(DemModule, SnapshotHoldsOnlyWhatWasAsked) {
   auto module = sheared_suspension(true, 7);
   const SnapshotView& positions_only = module->snapshot(Need::positions);
-  EXPECT_EQ(positions_only.positions.size(), 200u);
-  EXPECT_TRUE(positions_only.velocities.empty());
-  EXPECT_TRUE(positions_only.contacts.empty());
-  EXPECT_EQ(positions_only.stress, nullptr);
-  EXPECT_EQ(positions_only.ids.size(), 200u);
+  EXPECT_EQ(positions_only.provided().bits(), Needs(Need::positions).bits());
+  EXPECT_EQ(positions_only.positions().size(), 200u);
+  EXPECT_EQ(positions_only.ids().size(), 200u);
+  EXPECT_EQ(positions_only.radii().size(), 200u);
+  EXPECT_EQ(positions_only.species().size(), 200u);
+  // What was not asked for is refused by name, not handed out empty.
+  EXPECT_THROW((void)positions_only.velocities(), UnrequestedSnapshotData);
+  EXPECT_THROW((void)positions_only.contacts(), UnrequestedSnapshotData);
+  try {
+    (void)positions_only.stress();
+    ADD_FAILURE() << "the stress was handed out";
+  } catch (const UnrequestedSnapshotData& error) {
+    EXPECT_EQ(error.need(), Need::stress);
+    EXPECT_STREQ(error.what(), "snapshot: the stress was not requested (the observer's needs() lacks Need::stress)");
+  }
   const SnapshotView& stress = module->snapshot(Need::stress);
-  EXPECT_NE(stress.stress, nullptr);
-  EXPECT_TRUE(stress.positions.empty());
+  EXPECT_NO_THROW((void)stress.stress());
+  EXPECT_THROW((void)stress.positions(), UnrequestedSnapshotData);
+  const SnapshotView& moving = module->snapshot(Need::velocities);
+  EXPECT_EQ(moving.velocities().size(), 200u);
+  EXPECT_EQ(moving.angular_velocities().size(), 200u);
+}
+
+TEST(DemModule, TheModelComesFromItsTermsAndFlow) {
+  auto module = sheared_suspension(true, 7);
+  const ModelView& model = module->model();
+  EXPECT_EQ(model.shear_rate, 1.0);
+  EXPECT_EQ(model.shear_rate, module->shear_rate());
+  EXPECT_EQ(model.force_terms, (std::vector<std::string>{"contact", "drag"}));  // in the order they are summed
+  EXPECT_TRUE(model.has_force_term("drag"));
+  EXPECT_FALSE(model.has_force_term("lubrication"));
+  EXPECT_TRUE(model.hydrodynamic);  // the drag models the fluid
+  ASSERT_TRUE(model.friction);      // the contact term's law, frictionless here
+  EXPECT_FALSE(model.friction->frictional());
+  EXPECT_EQ(&module->snapshot(Needs()).model(), &model);  // every snapshot points to it
+  auto dry = sheared_suspension(false, 7);
+  EXPECT_FALSE(dry->model().hydrodynamic);
+  EXPECT_EQ(dry->model().force_terms, (std::vector<std::string>{"contact"}));
 }
 
 TEST(DemModule, ContactStressSignGivesPositiveViscosityAndPressure) {
@@ -139,11 +169,11 @@ TEST(DemModule, ContactStressSignGivesPositiveViscosityAndPressure) {
     options.timestep = 1e-5;
     DemModule module(make_particles(seeds, 1.0), box, contact_only({k, 0.0}), options);
     const SnapshotView& view = module.snapshot(Need::stress | Need::contacts);
-    ASSERT_EQ(view.contacts.size(), 1u);
-    EXPECT_NEAR(view.contacts[0].overlap, overlap, 1e-12);
-    EXPECT_NEAR(view.contacts[0].normal_contact, k * overlap, 1e-8);
-    EXPECT_TRUE(view.contacts[0].branch.isApprox(distance * n, 1e-12));
-    const Mat3& sigma = view.stress->contact;
+    ASSERT_EQ(view.contacts().size(), 1u);
+    EXPECT_NEAR(view.contacts()[0].overlap, overlap, 1e-12);
+    EXPECT_NEAR(view.contacts()[0].normal_contact, k * overlap, 1e-8);
+    EXPECT_TRUE(view.contacts()[0].branch.isApprox(distance * n, 1e-12));
+    const Mat3& sigma = view.stress().contact;
     EXPECT_NEAR(sigma(0, 1), expected_xy, 1e-12);
     EXPECT_NEAR(sigma(1, 0), expected_xy, 1e-12);
     EXPECT_NEAR(-sigma.trace() / 3.0, expected_p, 1e-12);

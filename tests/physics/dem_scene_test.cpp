@@ -60,12 +60,12 @@ TEST_F(DemScene, DenseCountsAreGrownAndStartWithinTheOverlapTolerance) {
                                                   "forces: {contact: {}, drag: {}}\n"));
   const SnapshotView& view = module->snapshot(Need::contacts);
   double worst = 0.0;
-  for (const ContactRecord& c : view.contacts) {
-    worst = std::max(worst, c.overlap / (2.0 * std::min(view.radii[c.i], view.radii[c.j])));
+  for (const ContactRecord& c : view.contacts()) {
+    worst = std::max(worst, c.overlap / (2.0 * std::min(view.radii()[c.i], view.radii()[c.j])));
   }
   EXPECT_LE(worst, CompressionPacker::tolerance);
   double solid = 0.0;
-  for (const double a : view.radii) solid += 4.0 / 3.0 * std::numbers::pi * a * a * a;
+  for (const double a : view.radii()) solid += 4.0 / 3.0 * std::numbers::pi * a * a * a;
   EXPECT_NEAR(solid / view.box.volume(), 0.55, 1e-12);
 }
 

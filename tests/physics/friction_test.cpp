@@ -2,6 +2,7 @@
 // torques of ContactForce, against the formulas of the spec's "Contacts" derived independently.
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -9,6 +10,7 @@
 
 #include "test_systems.hpp"
 #include "thicket/physics/contact_force.hpp"
+#include "thicket/physics/stokes_drag.hpp"
 
 namespace thicket::physics {
 namespace {
@@ -115,8 +117,8 @@ TEST(Friction, StickingSpringIntegratesTheSlipThroughTheIntegrator) {
   const int steps = 100;
   module.advance(steps);
   const SnapshotView& view = module.snapshot(Need::contacts);
-  ASSERT_EQ(view.contacts.size(), 1u);
-  const ContactRecord& record = view.contacts[0];
+  ASSERT_EQ(view.contacts().size(), 1u);
+  const ContactRecord& record = view.contacts()[0];
   EXPECT_EQ(record.state, ContactState::sticking);
   // z x x = y: i's surface moves along +y relative to j's, so the force on i is along -y.
   const Vec3 expected = -tangential_stiffness * steps * dt * (0.5 + 0.5) * omega * Vec3::UnitY();
@@ -239,6 +241,30 @@ TEST(Friction, CapIsMuTimesTheLoadOrTheLoadAboveTheCriticalOne) {
   EXPECT_NEAR(full, 0.5 * load_full, 1e-14 * full);
   const auto [reduced, load_reduced] = sliding_force(FrictionCap::reduced);
   EXPECT_NEAR(reduced, 0.5 * (load_reduced - 100.0), 1e-13 * reduced);
+}
+
+TEST(Friction, TheTermHandsOutTheLawItBoundsTheSlidingForceWith) {
+  // What observers get (ModelView::friction) is the law of the force loop: a sliding contact
+  // sits on law.bound(|F_n|), for both caps, and is active by law.active(|F_n|).
+  for (const FrictionCap cap : {FrictionCap::full, FrictionCap::reduced}) {
+    TwoSpheres pair(0.5, 0.5, oblique, 0.03);
+    set_motion(pair);
+    ContactForce term(frictional(0.5, 100.0, cap));
+    const std::optional<FrictionLaw> law = term.friction_law();
+    ASSERT_TRUE(law);
+    EXPECT_EQ(law->friction, 0.5);
+    EXPECT_EQ(law->critical_load, 100.0);
+    EXPECT_EQ(law->cap, cap);
+    for (int k = 0; k < 100; ++k) (void)pair.evaluate(term);
+    const Contact contact = term.contacts(pair.particles).front();
+    ASSERT_EQ(contact.state, ContactState::sliding);
+    const double load = std::abs(contact.normal_force);
+    EXPECT_TRUE(law->active(load));
+    EXPECT_NEAR(contact.tangential_force.norm(), law->bound(load), 1e-13 * law->bound(load));
+  }
+  // A frictionless contact term still has its law (mu = 0); other terms have none.
+  EXPECT_FALSE(ContactForce(ContactParameters{}).friction_law()->frictional());
+  EXPECT_FALSE(StokesDrag(1.0).friction_law());
 }
 
 TEST(Friction, TorquesHaveTheSpecsSignAndMagnitudeAndOpposeTheSlip) {

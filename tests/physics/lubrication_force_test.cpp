@@ -510,7 +510,7 @@ TEST(LubricationForce, ContactRecordsCarryTheLubricationNormalForceWhateverTheTe
     auto module = module_of({sphere(0, 1.0, Vec3(3, 5, 5), Vec3(0.5, 0, 0)), sphere(1, 1.0, Vec3(3.995, 5, 5), Vec3(-0.5, 0, 0)),
                              sphere(2, 1.0, Vec3(6, 5, 5)), sphere(3, 1.0, Vec3(7.01, 5, 5))},
                             std::move(terms), 0.0, 1e-7);
-    const auto contacts = module->snapshot(Need::contacts).contacts;
+    const auto contacts = module->snapshot(Need::contacts).contacts();
     ASSERT_EQ(contacts.size(), 1u);
     EXPECT_EQ(contacts[0].i, 0u);
     EXPECT_EQ(contacts[0].j, 1u);
@@ -534,9 +534,9 @@ TEST(LubricationForce, NearContactsAreThePairsInsideTheRegularisedGapWithTheirSq
                            sphere(4, 1.0, Vec3(2, 8, 5)), sphere(5, 1.0, Vec3(3.008, 8, 5))},
                           std::move(terms), 0.0, 1e-7);
   const SnapshotView& view = module->snapshot(Need::contacts | Need::near_contacts);
-  ASSERT_EQ(view.contacts.size(), 1u);
-  ASSERT_EQ(view.near_contacts.size(), 1u);
-  const ContactRecord& near = view.near_contacts[0];
+  ASSERT_EQ(view.contacts().size(), 1u);
+  ASSERT_EQ(view.near_contacts().size(), 1u);
+  const ContactRecord& near = view.near_contacts()[0];
   EXPECT_EQ(near.i, 2u);
   EXPECT_EQ(near.j, 3u);
   EXPECT_NEAR(near.overlap, -2e-3, 1e-12);
@@ -545,8 +545,8 @@ TEST(LubricationForce, NearContactsAreThePairsInsideTheRegularisedGapWithTheirSq
   EXPECT_EQ(near.normal_contact, 0.0);
   EXPECT_EQ(near.state, ContactState::frictionless);
   EXPECT_LT((near.branch - Vec3(1.002, 0, 0)).norm(), 1e-12);
-  // Not asked for: not built.
-  EXPECT_TRUE(module->snapshot(Need::contacts).near_contacts.empty());
+  // Not asked for: not built, and asking says so.
+  EXPECT_THROW((void)module->snapshot(Need::contacts).near_contacts(), UnrequestedSnapshotData);
 }
 
 TEST(LubricationForce, LubricationAloneModelsAFluidAndAddsItsStressOnceWithDrag) {
@@ -562,7 +562,7 @@ TEST(LubricationForce, LubricationAloneModelsAFluidAndAddsItsStressOnceWithDrag)
     if (drag) terms.push_back(std::make_unique<StokesDrag>(1.0));
     if (lubrication) terms.push_back(std::make_unique<LubricationForce>(LubricationParameters{}, 0.7));
     auto module = module_of(seeds, std::move(terms), gdot, 1e-4);
-    return *module->snapshot(Need::stress).stress;
+    return module->snapshot(Need::stress).stress();
   };
   for (const auto& [drag, lubrication] : {std::pair{false, true}, std::pair{true, true}, std::pair{true, false}}) {
     const StressParts stress = stress_of(drag, lubrication, false);

@@ -78,13 +78,13 @@ TEST(ShearCompressionInAModule, ListedContactsAreExactlyTheOverlappingPairsWhile
     if (module->clock().strain < 0.6) builds_while_compressing = module->neighbour_list()->builds();
     const SnapshotView& view = module->snapshot(Need::contacts | Need::positions);
     std::size_t overlapping = 0;
-    for (std::size_t i = 0; i < view.positions.size(); ++i) {
-      for (std::size_t j = i + 1; j < view.positions.size(); ++j) {
-        const double touching = view.radii[i] + view.radii[j];
-        overlapping += module->box().minimum_image(view.positions[i], view.positions[j]).branch.norm() < touching;
+    for (std::size_t i = 0; i < view.positions().size(); ++i) {
+      for (std::size_t j = i + 1; j < view.positions().size(); ++j) {
+        const double touching = view.radii()[i] + view.radii()[j];
+        overlapping += module->box().minimum_image(view.positions()[i], view.positions()[j]).branch.norm() < touching;
       }
     }
-    ASSERT_EQ(view.contacts.size(), overlapping) << "step " << view.clock.step;
+    ASSERT_EQ(view.contacts().size(), overlapping) << "step " << view.clock.step;
     const double expected = std::min(0.36, 0.3 + 0.1 * module->clock().strain);
     ASSERT_NEAR(module->volume_fraction(), expected, 1e-12) << "step " << view.clock.step;
   }

@@ -274,10 +274,10 @@ TEST(StiffnessRuleInAModule, KnSettlesBeforeUntilTheStepFollowsItAndTheOverlapMe
     module->advance(1);
     time += module->timestep();
     const SnapshotView& view = module->snapshot(Need::contacts);
-    if (view.contacts.empty()) continue;
+    if (view.contacts().empty()) continue;
     double overlap = 0.0;
-    for (const ContactRecord& c : view.contacts) overlap += c.overlap;
-    sum += overlap / static_cast<double>(view.contacts.size());
+    for (const ContactRecord& c : view.contacts()) overlap += c.overlap;
+    sum += overlap / static_cast<double>(view.contacts().size());
     ++steps;
   }
   EXPECT_DOUBLE_EQ(module->stiffness_rule()->stiffness(), settled);

@@ -65,7 +65,7 @@ TEST(StokesDrag, StressIsTheEinsteinStressletPlusTheSolvent) {
   double solid = 0.0;
   for (const auto& s : seeds) solid += std::numbers::pi / 6.0 * std::pow(s.diameter, 3);
   const double phi = solid / box.volume();
-  const StressParts& stress = *module.snapshot(Need::stress).stress;
+  const StressParts& stress = module.snapshot(Need::stress).stress();
   EXPECT_NEAR(stress.stresslet(0, 1), 2.5 * phi * eta * gdot, 1e-14);
   EXPECT_NEAR(stress.stresslet(1, 0), 2.5 * phi * eta * gdot, 1e-14);
   EXPECT_NEAR(stress.solvent(0, 1), eta * gdot, 1e-14);

@@ -9,7 +9,8 @@ class ProbeObserver final : public thicket::Observer {
  public:
   [[nodiscard]] thicket::Needs needs() const override { return thicket::Need::positions; }
   void observe(const thicket::SnapshotView& snapshot, thicket::Sink& sink) override {
-    sink.append("particles", static_cast<double>(snapshot.particle_count()));
+    // Its need, through the accessor (ABI 3): one position per particle.
+    sink.append("particles", static_cast<double>(snapshot.positions().size()));
   }
 };
 

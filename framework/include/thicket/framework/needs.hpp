@@ -22,6 +22,7 @@ class Needs {
   constexpr Needs(Need n) : bits_(static_cast<std::uint32_t>(n)) {}  // NOLINT: implicit by design
   constexpr Needs operator|(Needs other) const { return from_bits(bits_ | other.bits_); }
   constexpr Needs& operator|=(Needs other) { bits_ |= other.bits_; return *this; }
+  constexpr Needs operator&(Needs other) const { return from_bits(bits_ & other.bits_); }  // held by both
   [[nodiscard]] constexpr bool has(Need n) const { return (bits_ & static_cast<std::uint32_t>(n)) != 0; }
   [[nodiscard]] constexpr bool contains(Needs other) const { return (bits_ & other.bits_) == other.bits_; }
   [[nodiscard]] constexpr bool empty() const { return bits_ == 0; }

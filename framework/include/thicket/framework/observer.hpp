@@ -2,8 +2,8 @@
 #include <cstdint>
 #include <string>
 
+#include "thicket/framework/model_view.hpp"
 #include "thicket/framework/needs.hpp"
-#include "thicket/framework/settings.hpp"
 #include "thicket/framework/snapshot.hpp"
 #include "thicket/framework/state_reader.hpp"
 #include "thicket/framework/sink.hpp"
@@ -13,10 +13,11 @@ namespace thicket {
 
 // Facts about the run an observer may need once, before the first snapshot.
 struct RunInfo {
-  const Settings* scene = nullptr;  // the whole validated scene (e.g. forces.contact.friction)
+  // What the physics models (shear rate, fluid, the contacts' friction law, the force terms):
+  // PhysicsModule::model(), the same each snapshot's model() gives.
+  ModelView model;
   std::size_t particle_count = 0;
-  double timestep = 0.0;
-  double shear_rate = 0.0;
+  double timestep = 0.0;  // at the start (an adaptive step may change; each snapshot has its own)
   std::uint64_t seed = 0;
 };
 
@@ -29,7 +30,8 @@ class Observer {
   Observer(const Observer&) = delete;
   Observer& operator=(const Observer&) = delete;
 
-  // The snapshot data this observer reads; the physics module fills only what due observers need.
+  // The snapshot data this observer reads; the physics module fills only what due observers need,
+  // and the observer's snapshot holds only what this asks for (SnapshotView::restricted_to).
   [[nodiscard]] virtual Needs needs() const = 0;
   virtual void begin_run(const RunInfo& run, Sink& sink) { (void)run; (void)sink; }
   virtual void observe(const SnapshotView& snapshot, Sink& sink) = 0;

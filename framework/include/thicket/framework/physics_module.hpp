@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "thicket/framework/clock.hpp"
+#include "thicket/framework/model_view.hpp"
 #include "thicket/framework/needs.hpp"
 #include "thicket/framework/sink.hpp"
 #include "thicket/framework/snapshot.hpp"
@@ -24,6 +25,9 @@ class PhysicsModule {
   [[nodiscard]] virtual double timestep() const = 0;
   [[nodiscard]] virtual double shear_rate() const = 0;
   [[nodiscard]] virtual std::size_t particle_count() const = 0;
+  // What observers may know of the model (ModelView); fixed for the module's life, and the one
+  // every snapshot() points to.
+  [[nodiscard]] virtual const ModelView& model() const = 0;
 
   // Advance up to `steps` steps, every one with the time step timestep() returned before the
   // call, and return how many were taken. A module whose time step adapts to the state stops

@@ -18,6 +18,9 @@ struct ComponentInfo {
   std::string name;
   std::string doc;
   std::shared_ptr<const ParameterSchema> schema;
+  // An observer that reads what a force term makes (e.g. mobilization: the contact term's
+  // friction law) names the term here; a scene without it is refused at the observer's `type`.
+  std::vector<std::string> requires_force_terms = {};
 };
 
 using ObserverFactory = std::function<std::unique_ptr<Observer>(const Settings& params)>;
@@ -49,6 +52,7 @@ class Registry {
   [[nodiscard]] std::shared_ptr<const ParameterSchema> observer_schema(const std::string& type) const;
   [[nodiscard]] std::unique_ptr<Observer> make_observer(const std::string& type, const Settings& params) const;
   [[nodiscard]] std::unique_ptr<PhysicsModule> make_physics(const Settings& scene) const;
+  // The scene checks, then the force terms each observer of the scene requires.
   void check_scene(const Settings& scene) const;
 
   // The keys every observer entry accepts, declared once.

@@ -50,15 +50,16 @@ struct RunControl {
 };
 
 // Steps the physics exactly to the next event, builds one snapshot holding what the due
-// observers need, hands it to each, and flushes the output (after OpenMM's reporters).
+// observers need, hands each its own needs of it, and flushes the output (after OpenMM's
+// reporters).
 class Scheduler {
  public:
   Scheduler(PhysicsModule& physics, std::vector<ScheduledObserver> observers, Sink& observer_root,
             std::function<void()> flush);
   // Calls each observer's begin_run; the run starts at the physics' clock now.
   void begin(const RunInfo& info);
-  // Runs to the end, to a SimulationError or a write error (caught, recorded and returned), or
-  // to a stop request.
+  // Runs to the end, to a SimulationError, an observer's UnrequestedSnapshotData or a write
+  // error (caught, recorded and returned), or to a stop request.
   RunOutcome run(RunLength length, ProgressReporter* progress, const RunControl& control = {});
   // Calls each observer's end_run (after run(), also after a failure).
   void finish(Summary& summary);

@@ -2,9 +2,12 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <stdexcept>
+#include <string>
 
 #include "thicket/framework/clock.hpp"
 #include "thicket/framework/linear_algebra.hpp"
+#include "thicket/framework/model_view.hpp"
 #include "thicket/framework/needs.hpp"
 
 namespace thicket {
@@ -14,7 +17,7 @@ namespace thicket {
 enum class ContactState : std::uint8_t { frictionless = 0, sticking = 1, sliding = 2 };
 
 // One contact (gap h < 0) between particles i < j, as seen by observers. A near contact (in
-// SnapshotView::near_contacts) is the same record for a pair at 0 <= h < h_min: overlap = -h <= 0,
+// SnapshotView::near_contacts()) is the same record for a pair at 0 <= h < h_min: overlap = -h <= 0,
 // normal_contact = 0, tangential = 0, state frictionless.
 struct ContactRecord {
   std::uint32_t i = 0;             // indices into the snapshot's particle arrays
@@ -50,27 +53,92 @@ struct BoxView {
   [[nodiscard]] double volume() const { return size.x() * size.y() * size.z(); }
 };
 
-// A read-only view of the physics state at one event. It is valid only during the observer
-// callbacks of that event; arrays not covered by `provided` are empty.
-struct SnapshotView {
+// A SnapshotView was asked for data it does not hold: the observer's needs() lack it (the
+// physics fills only what was asked for), or a view made by hand was not given it. It names
+// the missing need; a programming error in the observer, not a property of the run.
+class UnrequestedSnapshotData : public std::logic_error {
+ public:
+  UnrequestedSnapshotData(Need need, const std::string& message) : std::logic_error(message), need_(need) {}
+  [[nodiscard]] Need need() const { return need_; }
+
+ private:
+  Need need_;
+};
+
+// A read-only view of the physics state at one event, valid only during the observer
+// callbacks of that event. The particles (ids, radii, species), the clock, the box and the step
+// are always there; each other array only when its Need was asked for (provided()), and asking
+// for one that was not throws UnrequestedSnapshotData naming the need. The physics module (or
+// a test, by hand) fills a view with the set_ functions, each of which marks its need provided.
+class SnapshotView {
+ public:
   Clock clock;
-  Needs provided;
   BoxView box;
   double timestep = 0.0;
-  double fluid_viscosity = 1.0;
-  std::span<const std::uint64_t> ids;
-  std::span<const double> radii;
-  std::span<const std::uint8_t> species;  // 0 = smallest diameter, 1 = next, ...
-  std::span<const Vec3> positions;
-  std::span<const Vec3> velocities;
-  std::span<const Vec3> angular_velocities;
-  std::span<const ContactRecord> contacts;
-  // Pairs not touching inside the lubrication's regularised gap, 0 <= h < h_min (empty without
-  // lubrication), with their normal lubrication force (Need::near_contacts).
-  std::span<const ContactRecord> near_contacts;
-  const StressParts* stress = nullptr;
 
-  [[nodiscard]] std::size_t particle_count() const { return ids.size(); }
+  // Every particle, in the order the contacts' i, j index; the same length each.
+  [[nodiscard]] std::size_t particle_count() const { return ids_.size(); }
+  [[nodiscard]] std::span<const std::uint64_t> ids() const { return ids_; }
+  [[nodiscard]] std::span<const double> radii() const { return radii_; }
+  [[nodiscard]] std::span<const std::uint8_t> species() const { return species_; }  // 0 = smallest diameter, 1 = next, ...
+
+  // What this view holds beyond the particles.
+  [[nodiscard]] Needs provided() const { return provided_; }
+  [[nodiscard]] bool has(Need need) const { return provided_.has(need); }
+
+  [[nodiscard]] std::span<const Vec3> positions() const { return require(Need::positions, positions_); }
+  [[nodiscard]] std::span<const Vec3> velocities() const { return require(Need::velocities, velocities_); }
+  [[nodiscard]] std::span<const Vec3> angular_velocities() const {
+    return require(Need::velocities, angular_velocities_);
+  }
+  [[nodiscard]] std::span<const ContactRecord> contacts() const { return require(Need::contacts, contacts_); }
+  // Pairs not touching inside the lubrication's regularised gap, 0 <= h < h_min (empty without
+  // lubrication), with their normal lubrication force.
+  [[nodiscard]] std::span<const ContactRecord> near_contacts() const {
+    return require(Need::near_contacts, near_contacts_);
+  }
+  [[nodiscard]] const StressParts& stress() const { return *require(Need::stress, stress_); }
+  // The model the state belongs to (the physics module's; a view made by hand or read from a
+  // file has none unless given one, and then this throws std::logic_error).
+  [[nodiscard]] const ModelView& model() const;
+  [[nodiscard]] bool has_model() const { return model_ != nullptr; }
+
+  // Filling the view. The arrays are not copied: they must outlive the view's use. The
+  // per-particle arrays must have one entry per particle (set_particles first); a mismatch
+  // throws std::invalid_argument.
+  void set_particles(std::span<const std::uint64_t> ids, std::span<const double> radii,
+                     std::span<const std::uint8_t> species);
+  void set_positions(std::span<const Vec3> positions);
+  void set_velocities(std::span<const Vec3> velocities, std::span<const Vec3> angular_velocities);
+  void set_contacts(std::span<const ContactRecord> contacts);
+  void set_near_contacts(std::span<const ContactRecord> near_contacts);
+  void set_stress(const StressParts& stress);
+  void set_model(const ModelView& model) { model_ = &model; }
+
+  // The same view holding only what `needs` asks for of what it holds: what the scheduler hands
+  // each due observer, so that an observer that forgets a need fails however many others ask.
+  [[nodiscard]] SnapshotView restricted_to(Needs needs) const;
+
+ private:
+  template <typename T>
+  [[nodiscard]] const T& require(Need need, const T& data) const {
+    if (!provided_.has(need)) missing(need);
+    return data;
+  }
+  [[noreturn]] static void missing(Need need);
+  void check_per_particle(std::size_t size, const char* what) const;
+
+  Needs provided_;
+  std::span<const std::uint64_t> ids_;
+  std::span<const double> radii_;
+  std::span<const std::uint8_t> species_;
+  std::span<const Vec3> positions_;
+  std::span<const Vec3> velocities_;
+  std::span<const Vec3> angular_velocities_;
+  std::span<const ContactRecord> contacts_;
+  std::span<const ContactRecord> near_contacts_;
+  const StressParts* stress_ = nullptr;
+  const ModelView* model_ = nullptr;
 };
 
 }  // namespace thicket

@@ -53,7 +53,7 @@ class ForceDistributionObserver final : public Observer {
   // snapshot's forces begin.
   std::vector<double> observed_forces_;
   std::vector<std::size_t> snapshot_starts_;
-  bool tangential_enabled_ = true;  // false when the scene's contacts have no friction
+  bool tangential_enabled_ = false;  // the model's contacts have friction (RunInfo::model)
   Histogram normal_;
   Histogram tangential_;
   std::array<Histogram, state_count> by_state_;

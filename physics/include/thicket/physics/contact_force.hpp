@@ -102,6 +102,7 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
   void set_stiffness(double stiffness) override;
   [[nodiscard]] OverlapSample overlap_sample(const ParticleSystem& particles) const override;
 
+  [[nodiscard]] std::optional<FrictionLaw> friction_law() const override { return parameters_.friction_law(); }
   [[nodiscard]] const ContactParameters& parameters() const { return parameters_; }
   // The contacts of the last add_forces in pair order, for the particles it was given.
   [[nodiscard]] std::vector<Contact> contacts(const ParticleSystem& particles) const;

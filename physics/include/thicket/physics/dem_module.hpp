@@ -63,6 +63,9 @@ class DemModule final : public PhysicsModule {
   [[nodiscard]] double timestep() const override { return integrator_.timestep(); }
   [[nodiscard]] double shear_rate() const override { return box_.shear_rate(); }
   [[nodiscard]] std::size_t particle_count() const override { return particles_.size(); }
+  // From the terms (their names, the contact term's friction law, whether one models the fluid)
+  // and the flow, as the module was built.
+  [[nodiscard]] const ModelView& model() const override { return model_; }
   // Stops early when the adaptive step changes size (PhysicsModule::advance).
   std::int64_t advance(std::int64_t steps) override;
   [[nodiscard]] const SnapshotView& snapshot(Needs needs) override;
@@ -128,6 +131,7 @@ class DemModule final : public PhysicsModule {
   double time_base_ = 0.0;
   double last_step_fraction_ = 0.0;
 
+  ModelView model_;
   // What the last snapshot() handed out.
   SnapshotView view_;
   std::vector<ContactRecord> contact_records_;

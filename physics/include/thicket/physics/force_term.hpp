@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "thicket/framework/friction_law.hpp"
 #include "thicket/framework/snapshot.hpp"
 #include "thicket/physics/blow_up_guard.hpp"
 #include "thicket/physics/lees_edwards_box.hpp"
@@ -87,6 +88,10 @@ class ForceTerm {
   // for a dry one. A scene with any hydrodynamic term gets the fluid's stress (the
   // isolated-particle stresslet and the solvent) once, from the module (fluid_stress.hpp).
   [[nodiscard]] virtual std::optional<double> suspending_fluid_viscosity() const { return std::nullopt; }
+  // The Coulomb law that bounds the tangential force of the contacts this term describes (the
+  // term that owns contacts; mu = 0 when it is frictionless), nullopt for any other term.
+  // Observers get it through the module's ModelView.
+  [[nodiscard]] virtual std::optional<FrictionLaw> friction_law() const { return std::nullopt; }
   // The per-pair memory a restarted run needs (the contact term's tangential springs), as of
   // the last add_forces, sorted by id pair; empty for a term without memory.
   [[nodiscard]] virtual std::vector<TangentialSpring> tangential_springs(const ParticleSystem& particles) const {
