@@ -73,12 +73,12 @@ TEST_F(ForcePlugin, ItsStressIsAPartUnderItsName) {
   const double gap = 0.05;
   auto module = make_dem_module(scene(two_spheres(gap)), registry_);
   const SnapshotView& view = module->snapshot(Need::stress);
-  ASSERT_EQ(view.stress->other_terms.size(), 1u);
-  EXPECT_EQ(view.stress->other_terms[0].first, "repulsion");
+  ASSERT_EQ(view.stress().other_terms.size(), 1u);
+  EXPECT_EQ(view.stress().other_terms[0].first, "repulsion");
   // sigma = (1/V) sym(r_ij (x) F_i): r = (1 + h) x_hat, F_i = -f x_hat, V = 1000.
   const double f = 2.0 * std::exp(-gap / 0.05);
-  EXPECT_NEAR(view.stress->other_terms[0].second(0, 0), -(1.0 + gap) * f / 1000.0, 1e-9);
-  EXPECT_NEAR(view.stress->total()(0, 0), -(1.0 + gap) * f / 1000.0, 1e-9);
+  EXPECT_NEAR(view.stress().other_terms[0].second(0, 0), -(1.0 + gap) * f / 1000.0, 1e-9);
+  EXPECT_NEAR(view.stress().total()(0, 0), -(1.0 + gap) * f / 1000.0, 1e-9);
 }
 
 TEST_F(ForcePlugin, ItsTimeScaleSetsTheAutomaticStep) {
