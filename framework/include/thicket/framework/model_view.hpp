@@ -21,7 +21,8 @@ struct ModelView {
   // The Coulomb law of the term that owns the contacts (the `contact` term), with mu = 0 when it
   // is frictionless; nullopt when no term owns contacts.
   std::optional<FrictionLaw> friction;
-  // The names of the force terms, in the order the module sums them (the scene's forces keys).
+  // The names of the force terms, in the order the module sums them (the registry's: the
+  // built-in terms, then the plugins').
   std::vector<std::string> force_terms;
 
   [[nodiscard]] bool has_force_term(std::string_view name) const {
