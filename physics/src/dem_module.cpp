@@ -151,13 +151,22 @@ void DemModule::compress_to(double strain) {
 }
 
 void DemModule::step() {
-  integrator_.kick(particles_);
-  // The half-step velocities are the ones the drift uses, at the positions before it.
+  // Kick, the list's displacements and drift in one pass over the particles (one read of
+  // each array instead of three: docs/benchmarks.md, "Fewer passes"). The half-step
+  // velocities are the ones the drift uses, at the positions before it.
   if (neighbours_) {
-    neighbours_->add_displacements(particles_.position, particles_.velocity, box_.shear_rate(),
-                                   integrator_.timestep());
+    Vec3* displacement = neighbours_->displacements();
+    const Vec3* position = particles_.position.data();
+    const Vec3* velocity = particles_.velocity.data();
+    const double gdot = box_.shear_rate();
+    const double dt = integrator_.timestep();
+    neighbours_->record_largest(integrator_.kick_and_drift(particles_, box_, [=](std::size_t k) {
+      return NeighbourList::displace(displacement[k], position[k], velocity[k], gdot, dt);
+    }));
+  } else {
+    integrator_.kick(particles_);
+    integrator_.drift(particles_, box_);
   }
-  integrator_.drift(particles_, box_);
   if (options_.compression) {
     const double time = time_base_ + static_cast<double>(clock_.step + 1 - step_base_) * integrator_.timestep();
     compress_to(box_.shear_rate() * time);

@@ -73,13 +73,13 @@ void NeighbourList::add_displacements(std::span<const Vec3> positions, std::span
 #pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : max_sq) \
     if (n >= min_particles_per_parallel_loop)
   for (std::size_t k = 0; k < n; ++k) {
-    Vec3& d = displacement[k];
-    d.x() += (velocities[k].x() - shear_rate * positions[k].y()) * dt;
-    d.y() += velocities[k].y() * dt;
-    d.z() += velocities[k].z() * dt;
-    max_sq = std::max(max_sq, d.squaredNorm());
+    max_sq = std::max(max_sq, displace(displacement[k], positions[k], velocities[k], shear_rate, dt));
   }
   max_displacement_ = std::sqrt(max_sq);
+}
+
+void NeighbourList::record_largest(double largest_squared) {
+  max_displacement_ = std::sqrt(std::max(max_displacement_ * max_displacement_, largest_squared));
 }
 
 void NeighbourList::scale(double factor) {

@@ -30,8 +30,7 @@ void VelocityVerlet::kick(ParticleSystem& particles) const {
   const double* inertia = particles.inertia.data();
 #pragma omp parallel for num_threads(threads_) schedule(static) if (n >= min_particles_per_parallel_loop)
   for (std::size_t k = 0; k < n; ++k) {
-    velocity[k] += (half / mass[k]) * force[k];
-    angular_velocity[k] += (half / inertia[k]) * torque[k];
+    kick_one(velocity[k], angular_velocity[k], force[k], torque[k], mass[k], inertia[k], half);
   }
 }
 
@@ -40,7 +39,7 @@ void VelocityVerlet::drift(ParticleSystem& particles, LeesEdwardsBox& box) const
   Vec3* position = particles.position.data();
   const Vec3* velocity = particles.velocity.data();
 #pragma omp parallel for num_threads(threads_) schedule(static) if (n >= min_particles_per_parallel_loop)
-  for (std::size_t k = 0; k < n; ++k) position[k] += dt_ * velocity[k];
+  for (std::size_t k = 0; k < n; ++k) drift_one(position[k], velocity[k], dt_);
   box.advance(dt_);
 }
 

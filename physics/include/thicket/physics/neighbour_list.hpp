@@ -77,6 +77,19 @@ class NeighbourList {
   // running totals since the last build; `positions` are those before the step's drift.
   void add_displacements(std::span<const Vec3> positions, std::span<const Vec3> velocities, double shear_rate,
                          double dt);
+  // add_displacements one particle at a time, for a pass over the particles that does more
+  // (DemModule's kick-drift pass): displace() adds the step to one particle's total and returns
+  // its |d|^2; record_largest() then takes the largest of them into the rebuild rule.
+  static double displace(Vec3& displacement, const Vec3& position, const Vec3& velocity, double shear_rate,
+                         double dt) {
+    displacement.x() += (velocity.x() - shear_rate * position.y()) * dt;
+    displacement.y() += velocity.y() * dt;
+    displacement.z() += velocity.z() * dt;
+    return displacement.squaredNorm();
+  }
+  [[nodiscard]] Vec3* displacements() { return displacement_.data(); }
+  [[nodiscard]] double largest_displacement() const { return max_displacement_; }
+  void record_largest(double largest_squared);
   // The box and the positions were scaled by `factor` about the origin (LeesEdwardsBox::scale):
   // the listed images scale with them, and a compression brings unlisted pairs closer, by at
   // most (1 - S) of the cutoff for S the compression since the build, which the rebuild rule
