@@ -46,18 +46,25 @@ for file in bin/thicket lib/cmake/thicket/thicketConfig.cmake lib/cmake/thicket/
   fi
 done
 
-configure=("$cmake" -S "$source_dir/observers/examples" -B "$work/example-build"
-           -G "${CMAKE_GENERATOR:-Ninja}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix")
-if [[ -n "${CXX:-}" ]]; then
-  configure+=(-DCMAKE_CXX_COMPILER="$CXX")
-fi
-step configure-plugin "${configure[@]}"
-step build-plugin "$cmake" --build "$work/example-build"
-plugin=$work/example-build/example_observer.so
-if [[ ! -f "$plugin" ]]; then
-  echo "FAILED: building the example did not produce $plugin" >&2
-  exit 1
-fi
+# Builds the example plugin in SOURCE_FOLDER against the install into $work/NAME-build and
+# checks it produced LIBRARY.so.
+build_example() {
+  local name=$1 source_folder=$2 library=$3
+  local configure=("$cmake" -S "$source_dir/$source_folder" -B "$work/$name-build"
+                   -G "${CMAKE_GENERATOR:-Ninja}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix")
+  if [[ -n "${CXX:-}" ]]; then
+    configure+=(-DCMAKE_CXX_COMPILER="$CXX")
+  fi
+  step "configure-$name" "${configure[@]}"
+  step "build-$name" "$cmake" --build "$work/$name-build"
+  if [[ ! -f "$work/$name-build/$library.so" ]]; then
+    echo "FAILED: building $source_folder did not produce $work/$name-build/$library.so" >&2
+    exit 1
+  fi
+}
+
+build_example plugin observers/examples example_observer
+plugin=$work/plugin-build/example_observer.so
 
 cat >"$work/scene.yaml" <<SCENE
 seed: 3
@@ -97,18 +104,8 @@ CHECK
 
 # The force plugin (physics/examples): the screened repulsion of Mari et al. 2014 with the
 # critical load model, in a short sheared run.
-force_configure=("$cmake" -S "$source_dir/physics/examples" -B "$work/force-build"
-                 -G "${CMAKE_GENERATOR:-Ninja}" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix")
-if [[ -n "${CXX:-}" ]]; then
-  force_configure+=(-DCMAKE_CXX_COMPILER="$CXX")
-fi
-step configure-force "${force_configure[@]}"
-step build-force "$cmake" --build "$work/force-build"
+build_example force physics/examples example_repulsion
 force_plugin=$work/force-build/example_repulsion.so
-if [[ ! -f "$force_plugin" ]]; then
-  echo "FAILED: building the force example did not produce $force_plugin" >&2
-  exit 1
-fi
 cat >"$work/force-scene.yaml" <<SCENE
 seed: 4
 particles: {count: 200, diameters: [1, 1.4]}

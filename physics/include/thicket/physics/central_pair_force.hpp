@@ -30,6 +30,11 @@ class CentralPairForce : public ForceTerm {
   void add_stress(const ForceContext& context, const ParticleSystem& particles, StressParts& stress) const final;
 
  private:
+  // F_i of one pair at its present positions (nullopt beyond the reach), with its branch
+  // vector: the one computation add_forces and add_stress share.
+  [[nodiscard]] std::optional<Vec3> force_on_i(const PairFrame& frame, const ParticleSystem& particles, const NeighbourPair& pair,
+                                Vec3& branch) const;
+
   double reach_;
 };
 
