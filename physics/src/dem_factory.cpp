@@ -257,8 +257,80 @@ Facts step_facts(const TimescaleInputs& inputs, const std::vector<Timescale>& mo
 // The step from the terms' time scales: auto, or the scene's fixed one checked against the
 // stability limit. Sets the options' step, adaptive policy and (with a stiffness rule) the
 // step as a function of k_n; appends the step's facts.
-void choose_step(const Settings& integrator_settings, const TimescaleInputs& inputs, DemOptions& options, Facts& facts) {
+// The time-scale inputs of `terms` alone (with the particles' sizes and the flow of `base`).
+TimescaleInputs timescales_of(const TimescaleInputs& base, const std::vector<const ForceTerm*>& terms) {
+  TimescaleInputs inputs;
+  inputs.smallest_mass = base.smallest_mass;
+  inputs.smallest_diameter = base.smallest_diameter;
+  inputs.shear_rate = base.shear_rate;
+  inputs.species = base.species;
+  for (const ForceTerm* term : terms) term->describe_timescales(inputs);
+  return inputs;
+}
+
+// The same time scales at another k_n (where a term gives one): the step follows k_n.
+TimescaleInputs at_stiffness(TimescaleInputs inputs, double stiffness) {
+  if (inputs.contact_stiffness) inputs.contact_stiffness = stiffness;
+  return inputs;
+}
+
+// integrator.multiple_timestep: which terms are inner, and the substep from their time scales
+// (auto, or the scene's checked against their stability limit). Returns the time-scale inputs
+// of the outer terms, from which the step itself is chosen.
+TimescaleInputs choose_substep(const Settings& integrator_settings, const IntegratorParameters& integrator,
+                               const TimescaleInputs& all, const std::vector<std::unique_ptr<ForceTerm>>& terms,
+                               DemOptions& options, Facts& facts) {
+  const MultipleTimestepParameters& multiple = *integrator.multiple_timestep;
+  const Settings& section = integrator_settings.section("multiple_timestep");
+  std::vector<const ForceTerm*> inner;
+  std::vector<const ForceTerm*> outer;
+  std::string names;
+  for (const std::unique_ptr<ForceTerm>& term : terms) {
+    (term->name() == multiple.inner ? inner : outer).push_back(term.get());
+    names += (names.empty() ? "" : ", ") + std::string(term->name());
+  }
+  if (inner.empty()) {
+    section.fail("inner", "one of the scene's force terms (" + (names.empty() ? std::string("none") : names) + ")",
+                 multiple.inner);
+  }
+  if (outer.empty()) {
+    section.fail("inner", "a scene with a force term besides the inner one (multiple time steps need an outer term)",
+                 multiple.inner + ", the only term");
+  }
+  const TimescaleInputs inner_inputs = timescales_of(all, inner);
+  const std::vector<Timescale> inner_scales = model_timescales(inner_inputs);
+  const std::optional<double> fixed =
+      multiple.inner_timestep_is_auto ? std::nullopt : std::optional<double>(multiple.inner_timestep);
+  const TimestepChoice choice = choose_timestep(inner_scales, fixed, integrator.safety);
+  if (fixed && choice.stable_limit && *fixed > *choice.stable_limit * (1.0 + 1e-6) && !integrator.allow_unstable) {
+    section.fail("inner_timestep",
+                 "inner_timestep <= " + number_text(*choice.stable_limit) + " (the stability limit set by the " +
+                     choice.stable_limit_scale + "; use auto, a smaller substep, or integrator.allow_unstable: true)",
+                 number_text(*fixed));
+  }
+  MultipleTimestepOptions& chosen = options.multiple_timestep.emplace();
+  chosen.inner_terms = {multiple.inner};
+  chosen.substep_limit = choice.timestep;
+  if (options.stiffness_rule && !fixed && inner_inputs.contact_stiffness) {
+    chosen.substep_limit_for_stiffness = [inner_inputs, safety = integrator.safety](double stiffness) {
+      return choose_timestep(model_timescales(at_stiffness(inner_inputs, stiffness)), std::nullopt, safety).timestep;
+    };
+  }
+  facts.emplace_back("substep_rule",
+                     choice.automatic ? "auto: safety " + number_text(integrator.safety) + " x " +
+                                            number_text(choice.limiting_fraction) + " x the " + choice.limiting_scale +
+                                            " (of " + multiple.inner + ", the inner term)"
+                                      : "fixed: at most " + number_text(choice.timestep));
+  return timescales_of(all, outer);
+}
+
+void choose_step(const Settings& integrator_settings, const TimescaleInputs& all_inputs,
+                 const std::vector<std::unique_ptr<ForceTerm>>& terms, DemOptions& options, Facts& facts) {
   const IntegratorParameters integrator = integrator_binding().read(integrator_settings);
+  // With multiple time steps the step follows the outer terms' scales alone.
+  const TimescaleInputs inputs = integrator.multiple_timestep
+                                     ? choose_substep(integrator_settings, integrator, all_inputs, terms, options, facts)
+                                     : all_inputs;
   const std::vector<Timescale> scales = model_timescales(inputs);
   const std::optional<double> fixed =
       integrator.timestep_is_auto ? std::nullopt : std::optional<double>(integrator.timestep);
@@ -281,7 +353,9 @@ void choose_step(const Settings& integrator_settings, const TimescaleInputs& inp
   }
   const bool adaptive = choice.automatic && integrator.adapt;
   const AdaptiveTimestepSettings adaptive_settings{.ceiling = choice.timestep};
-  for (auto& fact : step_facts(inputs, scales, choice, integrator.safety, adaptive, adaptive_settings)) {
+  // The facts list every scale of the model, also those of the inner terms.
+  for (auto& fact : step_facts(all_inputs, model_timescales(all_inputs), choice, integrator.safety, adaptive,
+                               adaptive_settings)) {
     facts.push_back(std::move(fact));
   }
   options.timestep = choice.timestep;
@@ -291,19 +365,15 @@ void choose_step(const Settings& integrator_settings, const TimescaleInputs& inp
   if (!options.stiffness_rule) return;
   // With `stiffness: auto` the same time scales at another k_n give the step and its facts
   // there: the step follows k_n.
-  const auto inputs_at = [inputs](double stiffness) {
-    TimescaleInputs at = inputs;
-    at.contact_stiffness = stiffness;
-    return at;
-  };
+  const auto inputs_at = [inputs](double stiffness) { return at_stiffness(inputs, stiffness); };
   options.timestep_for_stiffness = [inputs_at, safety = integrator.safety](double stiffness) {
     return choose_timestep(model_timescales(inputs_at(stiffness)), std::nullopt, safety).timestep;
   };
-  options.step_facts_for_stiffness = [inputs_at, safety = integrator.safety, adaptive,
+  options.step_facts_for_stiffness = [inputs_at, all_inputs, safety = integrator.safety, adaptive,
                                       adaptive_settings](double stiffness) {
-    const TimescaleInputs at = inputs_at(stiffness);
-    const std::vector<Timescale> at_stiffness = model_timescales(at);
-    return step_facts(at, at_stiffness, choose_timestep(at_stiffness, std::nullopt, safety), safety, adaptive,
+    const TimescaleInputs all_there = at_stiffness(all_inputs, stiffness);
+    return step_facts(all_there, model_timescales(all_there),
+                      choose_timestep(model_timescales(inputs_at(stiffness)), std::nullopt, safety), safety, adaptive,
                       adaptive_settings);
   };
 }
@@ -394,7 +464,7 @@ std::unique_ptr<DemModule> make_dem_module(const Settings& scene, const Registry
       if (const std::optional<StiffnessRuleSettings> rule = adjustable->requested_rule()) options.stiffness_rule = rule;
     }
   }
-  choose_step(scene.section("integrator"), scales_in, options, facts);
+  choose_step(scene.section("integrator"), scales_in, terms, options, facts);
   const Vec3 final_box_size = plan_compression(scene, particles, initial, options);
   options.fluid_viscosity = viscosity;
   options.facts = std::move(facts);

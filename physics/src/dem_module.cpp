@@ -55,6 +55,28 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
   if (options_.compression && (options_.compression->size_at(0.0) - box_.size()).norm() > 1e-12 * box_.size().norm()) {
     throw std::invalid_argument("DemModule: the compression must start from the box it is given");
   }
+  if (options_.multiple_timestep) {
+    const MultipleTimestepOptions& multiple = *options_.multiple_timestep;
+    for (const std::string& name : multiple.inner_terms) {
+      if (std::none_of(terms_.begin(), terms_.end(), [&name](const auto& term) { return term->name() == name; })) {
+        throw std::invalid_argument("DemModule: the inner term '" + name + "' is not a force term of the module");
+      }
+    }
+    for (const auto& term : terms_) {
+      const bool inner = std::find(multiple.inner_terms.begin(), multiple.inner_terms.end(), term->name()) !=
+                         multiple.inner_terms.end();
+      (inner ? inner_terms_ : outer_terms_).push_back(term.get());
+    }
+    if (outer_terms_.empty()) throw std::invalid_argument("DemModule: multiple time steps need a term on the outer step");
+    if (!(multiple.substep_limit > 0.0)) throw std::invalid_argument("DemModule: the substep limit must be positive");
+    substep_limit_ = multiple.substep_limit;
+    substep_integrator_.emplace(options_.timestep, options_.threads);
+    outer_force_.assign(particles_.size(), Vec3::Zero());
+    outer_torque_.assign(particles_.size(), Vec3::Zero());
+    set_timestep(options_.timestep);
+  } else {
+    for (const auto& term : terms_) inner_terms_.push_back(term.get());
+  }
   wrap_into_box(particles_);
   // The one place that decides whether a fluid is modelled: any hydrodynamic term says so.
   for (const auto& term : terms_) {
@@ -85,19 +107,18 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
     neighbours_->build(particles_.position, particles_.radius, box_);
   }
   // Forces for the first half kick: no step has been taken, so no history is advanced.
-  evaluate_forces(/*advance_history=*/false);
+  evaluate_all_forces(/*advance_history=*/false);
   if (adaptive_) {
     // A start that already moves too fast (a restart, given velocities) takes the smaller
     // step from the first step on, instead of failing the check below.
     const double fraction = largest_step_fraction(particles_, box_.flow(), integrator_.timestep(), options_.threads);
-    if (adaptive_->update(fraction, clock_)) integrator_.set_timestep(adaptive_->timestep());
+    if (adaptive_->update(fraction, clock_)) set_timestep(adaptive_->timestep());
   }
   check_state();
 }
 
-ForceContext DemModule::force_context() {
-  ForceContext context{box_, neighbours_ ? neighbours_->pairs() : std::span<const NeighbourPair>{},
-                       integrator_.timestep()};
+ForceContext DemModule::force_context(double dt) {
+  ForceContext context{box_, neighbours_ ? neighbours_->pairs() : std::span<const NeighbourPair>{}, dt};
   if (neighbours_) {
     context.frame = neighbours_->frame(box_);
     context.pair_generation = neighbours_->builds();
@@ -110,21 +131,49 @@ void DemModule::wrap_into_box(ParticleSystem& particles) const {
   for (std::size_t k = 0; k < particles.size(); ++k) box_.wrap(particles.position[k], particles.velocity[k]);
 }
 
+void DemModule::set_timestep(double timestep) {
+  integrator_.set_timestep(timestep);
+  if (!substep_integrator_) return;
+  // The fewest equal substeps no longer than the limit (1e-12: a step equal to a multiple of
+  // the limit, up to round-off, takes that multiple).
+  substeps_ = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(timestep / substep_limit_ * (1.0 - 1e-12))));
+  substep_integrator_->set_timestep(timestep / static_cast<double>(substeps_));
+}
+
 void DemModule::rebuild_neighbours() {
-  const ForceContext context = force_context();
+  const ForceContext context = force_context(substep_integrator_ ? substep_integrator_->timestep() : integrator_.timestep());
   for (const auto& term : terms_) term->release_pairs(context, particles_);
   wrap_into_box(particles_);
   neighbours_->build(particles_.position, particles_.radius, box_);
 }
 
-void DemModule::evaluate_forces(bool advance_history) {
+void DemModule::evaluate_forces(std::span<ForceTerm* const> terms, double dt, bool advance_history) {
   particles_.clear_forces();
-  ForceContext context = force_context();
+  ForceContext context = force_context(dt);
   context.advance_history = advance_history;
   const bool threaded = buffers_.threads() > 1 && context.pairs.size() >= min_pairs_per_parallel_loop;
   if (threaded) buffers_.prepare(particles_.size());
-  for (const auto& term : terms_) term->add_forces(context, particles_);
+  for (ForceTerm* term : terms) term->add_forces(context, particles_);
   if (threaded) buffers_.add_into(particles_);
+}
+
+void DemModule::evaluate_outer_forces(bool advance_history) {
+  // The particles' arrays keep the inner terms' forces (the substeps' kicks use them); the
+  // outer terms' go to their own arrays, swapped in for the evaluation.
+  std::swap(particles_.force, outer_force_);
+  std::swap(particles_.torque, outer_torque_);
+  evaluate_forces(outer_terms_, integrator_.timestep(), advance_history);
+  std::swap(particles_.force, outer_force_);
+  std::swap(particles_.torque, outer_torque_);
+}
+
+void DemModule::evaluate_all_forces(bool advance_history) {
+  if (substep_integrator_) {
+    evaluate_outer_forces(advance_history);
+    evaluate_forces(inner_terms_, substep_integrator_->timestep(), advance_history);
+  } else {
+    evaluate_forces(inner_terms_, integrator_.timestep(), advance_history);
+  }
 }
 
 double DemModule::check_state() const {
@@ -150,7 +199,7 @@ void DemModule::compress_to(double strain) {
   if (neighbours_) neighbours_->scale(factor);
 }
 
-void DemModule::step() {
+void DemModule::kick_and_drift(const VelocityVerlet& integrator) {
   // Kick, the list's displacements and drift in one pass over the particles (one read of
   // each array instead of three: docs/benchmarks.md, "Fewer passes"). The half-step
   // velocities are the ones the drift uses, at the positions before it.
@@ -159,25 +208,49 @@ void DemModule::step() {
     const Vec3* position = particles_.position.data();
     const Vec3* velocity = particles_.velocity.data();
     const double gdot = box_.shear_rate();
-    const double dt = integrator_.timestep();
-    neighbours_->record_largest(integrator_.kick_and_drift(particles_, box_, [=](std::size_t k) {
+    const double dt = integrator.timestep();
+    neighbours_->record_largest(integrator.kick_and_drift(particles_, box_, [=](std::size_t k) {
       return NeighbourList::displace(displacement[k], position[k], velocity[k], gdot, dt);
     }));
   } else {
-    integrator_.kick(particles_);
-    integrator_.drift(particles_, box_);
+    integrator.kick(particles_);
+    integrator.drift(particles_, box_);
   }
-  if (options_.compression) {
-    const double time = time_base_ + static_cast<double>(clock_.step + 1 - step_base_) * integrator_.timestep();
-    compress_to(box_.shear_rate() * time);
-  }
+}
+
+void DemModule::settle_positions(double time) {
+  if (options_.compression) compress_to(box_.shear_rate() * time);
   if (neighbours_) {
     if (neighbours_->needs_rebuild(box_)) rebuild_neighbours();
   } else {
     wrap_into_box(particles_);  // nothing refers to images: keep the positions in the box
   }
-  evaluate_forces();
-  integrator_.kick(particles_);
+}
+
+void DemModule::step() {
+  const double dt = integrator_.timestep();
+  const double step_start = time_base_ + static_cast<double>(clock_.step - step_base_) * dt;
+  if (!substep_integrator_) {
+    kick_and_drift(integrator_);
+    settle_positions(time_base_ + static_cast<double>(clock_.step + 1 - step_base_) * dt);
+    evaluate_forces(inner_terms_, dt);
+    integrator_.kick(particles_);
+  } else {
+    // r-RESPA (Tuckerman, Berne & Martyna 1992, Eq. 2.13's impulse form): half a kick of the
+    // outer terms' forces, the inner terms' velocity-Verlet substeps, the outer terms' forces
+    // at the new positions (with the velocities after the last substep, as the single step
+    // has the half-step ones), and their second half kick.
+    integrator_.kick(particles_, outer_force_, outer_torque_);
+    const VelocityVerlet& substep = *substep_integrator_;
+    for (std::int64_t k = 1; k <= substeps_; ++k) {
+      kick_and_drift(substep);
+      settle_positions(step_start + static_cast<double>(k) * substep.timestep());
+      evaluate_forces(inner_terms_, substep.timestep());
+      substep.kick(particles_);
+    }
+    evaluate_outer_forces();
+    integrator_.kick(particles_, outer_force_, outer_torque_);
+  }
 
   ++clock_.step;
   // From the step count, not summed, so the clock does not drift over millions of steps.
@@ -193,14 +266,20 @@ bool DemModule::update_stiffness() {
       stiffness_rule_->update(adjustable_->overlap_sample(particles_), clock_, step_strain);
   if (!stiffness) return false;
   adjustable_->set_stiffness(*stiffness);
+  // The substep follows k_n (when the stiff term is an inner one).
+  if (substep_integrator_ && options_.multiple_timestep->substep_limit_for_stiffness) {
+    substep_limit_ = options_.multiple_timestep->substep_limit_for_stiffness(*stiffness);
+  }
   // The step follows k_n: a new ceiling for the adaptive step, or the new auto step itself.
   const double ceiling = options_.timestep_for_stiffness(*stiffness);
   timestep_after_stiffness_change_.push_back(ceiling);
   if (adaptive_) {
     adaptive_->set_ceiling(ceiling);
   } else {
-    integrator_.set_timestep(ceiling);
+    set_timestep(ceiling);
   }
+  // The substeps of a step whose size the change left (advance() sets the adaptive one's).
+  set_timestep(integrator_.timestep());
   return true;
 }
 
@@ -211,7 +290,7 @@ std::int64_t DemModule::advance(std::int64_t steps) {
     const double before = integrator_.timestep();
     const bool stiffness_changed = update_stiffness();
     const bool adapted = adaptive_ && adaptive_->update(last_step_fraction_, clock_);
-    if (adaptive_ && (stiffness_changed || adapted)) integrator_.set_timestep(adaptive_->timestep());
+    if (adaptive_ && (stiffness_changed || adapted)) set_timestep(adaptive_->timestep());
     if (integrator_.timestep() != before) {
       step_base_ = clock_.step;
       time_base_ = clock_.time;
@@ -243,7 +322,7 @@ const SnapshotView& DemModule::snapshot(Needs needs) {
   if (needs.has(Need::velocities)) view_.set_velocities(wrapped_velocities_, particles_.angular_velocity);
   // Contacts and stress come from the stored last force evaluation: nothing is recomputed,
   // so a snapshot cannot change the trajectory.
-  const ForceContext context = force_context();
+  const ForceContext context = force_context(integrator_.timestep());
   if (needs.has(Need::contacts)) {
     contact_records_.clear();
     for (const auto& term : terms_) term->describe_contacts(particles_, contact_records_);
@@ -309,6 +388,7 @@ std::string DemModule::not_resumable_because() const {
 std::vector<std::pair<std::string, double>> DemModule::figures() const {
   std::vector<std::pair<std::string, double>> figures;
   if (adjustable_) figures.emplace_back("contact_stiffness", adjustable_->stiffness());
+  if (substep_integrator_) figures.emplace_back("substeps", static_cast<double>(substeps_));
   if (stiffness_rule_) {
     figures.emplace_back("contact_stiffness_jammed", stiffness_rule_->jammed() ? 1.0 : 0.0);
     if (const auto exponent = stiffness_rule_->response_exponent()) {
@@ -374,6 +454,18 @@ std::vector<std::pair<std::string, std::string>> DemModule::facts() const {
     }
     facts.emplace_back("timestep_changes", adapted.str());
   }
+  if (substep_integrator_) {
+    const auto names = [](const std::vector<ForceTerm*>& group) {
+      std::string text;
+      for (const ForceTerm* term : group) text += (text.empty() ? "" : ", ") + std::string(term->name());
+      return text;
+    };
+    std::ostringstream multiple;
+    multiple << "r-RESPA (Tuckerman, Berne & Martyna 1992): " << names(inner_terms_) << " on " << substeps_
+             << " substeps of " << substep_integrator_->timestep() << " (at most " << substep_limit_
+             << ") per step of " << integrator_.timestep() << "; " << names(outer_terms_) << " once per step";
+    facts.emplace_back("multiple_timestep", multiple.str());
+  }
   facts.emplace_back("threads", std::to_string(buffers_.threads()) +
                                     " (OpenMP; bitwise reproducible for a fixed thread count)");
   return facts;
@@ -405,6 +497,11 @@ void DemModule::write_checkpoint(Sink& state) const {
   write_value(clock, "step_base", step_base_);
   write_value(clock, "time_base", time_base_);
   write_value(state, "timestep", integrator_.timestep());
+  if (substep_integrator_) {
+    write_value(state, "substep_limit", substep_limit_);
+    write_vectors(state, "outer_force", outer_force_);
+    write_vectors(state, "outer_torque", outer_torque_);
+  }
   write_value(state, "last_step_fraction", last_step_fraction_);
   write_value(state, "solid_volume", solid_volume_);
   if (adaptive_) adaptive_->write_checkpoint(state.group("adaptive_timestep"));
@@ -450,7 +547,15 @@ void DemModule::read_checkpoint(const StateReader& state) {
   clock_ = clock.clock();
   step_base_ = clock.integer("step_base");
   time_base_ = clock.real("time_base");
-  integrator_.set_timestep(state.real("timestep"));
+  if (substep_integrator_) {
+    substep_limit_ = state.real("substep_limit");
+    outer_force_ = state.vectors("outer_force");
+    outer_torque_ = state.vectors("outer_torque");
+    if (outer_force_.size() != n || outer_torque_.size() != n) {
+      throw std::runtime_error(state.path() + ": the outer forces disagree on the number of particles");
+    }
+  }
+  set_timestep(state.real("timestep"));
   last_step_fraction_ = state.real("last_step_fraction");
   solid_volume_ = state.real("solid_volume");
   if (adaptive_) adaptive_->read_checkpoint(state.group("adaptive_timestep"));

@@ -51,6 +51,22 @@ std::shared_ptr<const ParameterSchema> particles_schema() {
 
 }  // namespace
 
+ParameterBinding<MultipleTimestepParameters> multiple_timestep_binding() {
+  using P = MultipleTimestepParameters;
+  ParameterBinding<P> respa("multiple_timestep",
+                            "r-RESPA (Tuckerman, Berne & Martyna 1992): one force term on substeps, the others once per "
+                            "step (docs/physics.md, \"Multiple time steps\")");
+  respa.text(&P::inner, "inner",
+             "the force term on the inner step (the stiffest: its time scale sets the substep); every other term "
+             "acts once per step, which then follows their time scales alone");
+  respa
+      .real_or_auto(&P::inner_timestep, &P::inner_timestep_is_auto, "inner_timestep",
+                    "the largest substep; auto = integrator.safety x the inner term's auto step (t_c/50 for contact); "
+                    "a step has the fewest equal substeps that fit")
+      .greater_than(0.0);
+  return respa;
+}
+
 ParameterBinding<IntegratorParameters> integrator_binding() {
   using P = IntegratorParameters;
   ParameterBinding<P> integrator("integrator", "velocity Verlet");
@@ -80,6 +96,9 @@ ParameterBinding<IntegratorParameters> integrator_binding() {
       .real(&P::neighbour_skin, "neighbour_skin",
             "Verlet-list skin in units of the smallest diameter: larger lists, rarer rebuilds")
       .greater_than(0.0);
+  integrator.section(&P::multiple_timestep, multiple_timestep_binding(), "multiple_timestep",
+                     "absent: one step for every force term; present: the inner term on substeps of the step (with "
+                     "timestep auto the step then follows the other terms' time scales)");
   return integrator;
 }
 

@@ -19,13 +19,18 @@ void VelocityVerlet::set_timestep(double timestep) {
   dt_ = timestep;
 }
 
-void VelocityVerlet::kick(ParticleSystem& particles) const {
+void VelocityVerlet::kick(ParticleSystem& particles) const { kick(particles, particles.force, particles.torque); }
+
+void VelocityVerlet::kick(ParticleSystem& particles, std::span<const Vec3> forces, std::span<const Vec3> torques) const {
   const double half = 0.5 * dt_;
   const std::size_t n = particles.size();
+  if (forces.size() != n || torques.size() != n) {
+    throw std::invalid_argument("VelocityVerlet::kick: a force and a torque for every particle");
+  }
   Vec3* velocity = particles.velocity.data();
   Vec3* angular_velocity = particles.angular_velocity.data();
-  const Vec3* force = particles.force.data();
-  const Vec3* torque = particles.torque.data();
+  const Vec3* force = forces.data();
+  const Vec3* torque = torques.data();
   const double* mass = particles.mass.data();
   const double* inertia = particles.inertia.data();
 #pragma omp parallel for num_threads(threads_) schedule(static) if (n >= min_particles_per_parallel_loop)

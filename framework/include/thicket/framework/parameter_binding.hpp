@@ -59,6 +59,10 @@ class ParameterBinding {
         declare(std::move(key), ParameterType::boolean, std::move(doc)).defaults_to(default_text(defaults().*member)),
         [member](const Settings& s, const std::string& k, Values& v) { v.*member = s.boolean(k); });
   }
+  ParameterSpec& text(std::string Values::*member, std::string key, std::string doc) {
+    return bind(declare(std::move(key), ParameterType::text, std::move(doc)).defaults_to(defaults().*member),
+                [member](const Settings& s, const std::string& k, Values& v) { v.*member = s.text(k); });
+  }
   ParameterSpec& reals(std::vector<double> Values::*member, std::string key, std::string doc) {
     const std::vector<double>& initial = defaults().*member;
     ParameterSpec spec = declare(std::move(key), ParameterType::real_list, std::move(doc));

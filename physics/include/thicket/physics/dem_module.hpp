@@ -23,6 +23,17 @@
 
 namespace thicket::physics {
 
+// integrator.multiple_timestep (r-RESPA, Tuckerman, Berne & Martyna 1992): the terms named
+// `inner_terms` act on substeps of the step, the others once per step (docs/physics.md,
+// "Multiple time steps").
+struct MultipleTimestepOptions {
+  std::vector<std::string> inner_terms;
+  // The largest substep: a step of dt takes ceil(dt/substep_limit) equal substeps.
+  double substep_limit = 0.0;
+  // With a stiffness rule and a stiff inner term, the substep limit at a given k_n.
+  std::function<double(double)> substep_limit_for_stiffness;
+};
+
 struct DemOptions {
   double timestep = 1e-4;
   double fluid_viscosity = 1.0;  // eta_f, for the snapshot's stress units
@@ -41,6 +52,8 @@ struct DemOptions {
   // The facts of the step (time scales, step, rule, limit) at a given k_n: with the rule they
   // describe the k_n held at the end, not the initial one.
   std::function<std::vector<std::pair<std::string, std::string>>(double)> step_facts_for_stiffness;
+  // Absent: one velocity-Verlet step for every term.
+  std::optional<MultipleTimestepOptions> multiple_timestep;
   // `compression`: the box shrinks under shear until the volume fraction reaches its target.
   std::optional<ShearCompression> compression;
   // Facts about how the scene was turned into this module (time step choice, packing ...).
@@ -96,12 +109,26 @@ class DemModule final : public PhysicsModule {
   [[nodiscard]] const StiffnessRule* stiffness_rule() const { return stiffness_rule_ ? &*stiffness_rule_ : nullptr; }
   // The volume fraction now: the solid volume over the box's.
   [[nodiscard]] double volume_fraction() const;
+  // Substeps of the inner terms per step (1 without integrator.multiple_timestep).
+  [[nodiscard]] std::int64_t substeps() const { return substeps_; }
 
  private:
   void step();
+  // The first kick of `integrator`'s step (of the particles' forces), the neighbour list's
+  // displacements and the drift, in one pass over the particles.
+  void kick_and_drift(const VelocityVerlet& integrator);
+  // After a drift to `time`: the compression's box, then the neighbour list (rebuilt if the
+  // motion asks for it) or the positions wrapped into the box.
+  void settle_positions(double time);
   void rebuild_neighbours();
   void wrap_into_box(ParticleSystem& particles) const;
-  void evaluate_forces(bool advance_history = true);
+  // The forces of `terms` into the particles' arrays (cleared first), evaluated with step `dt`.
+  void evaluate_forces(std::span<ForceTerm* const> terms, double dt, bool advance_history = true);
+  // Every term's forces: with multiple time steps the outer terms' into outer_force_.
+  void evaluate_all_forces(bool advance_history);
+  void evaluate_outer_forces(bool advance_history = true);
+  // The step size, and with multiple time steps the substeps that fit it.
+  void set_timestep(double timestep);
   // Shrinks the box and the positions to the compression's size at `strain` (a no-op once it
   // is reached), keeping every velocity relative to the imposed flow.
   void compress_to(double strain);
@@ -109,15 +136,26 @@ class DemModule final : public PhysicsModule {
   bool update_stiffness();
   // The guard's checks; returns the largest step motion |v - u_inf| dt / d.
   double check_state() const;
-  [[nodiscard]] ForceContext force_context();
+  [[nodiscard]] ForceContext force_context(double dt);
 
   ParticleSystem particles_;
   LeesEdwardsBox box_;
   std::vector<std::unique_ptr<ForceTerm>> terms_;
+  // With multiple time steps the inner and the outer terms, each in the registry's order;
+  // without, every term is an inner one.
+  std::vector<ForceTerm*> inner_terms_;
+  std::vector<ForceTerm*> outer_terms_;
   std::optional<NeighbourList> neighbours_;
   PairForceBuffers buffers_;
   std::optional<double> fluid_viscosity_;
   VelocityVerlet integrator_;
+  // With multiple time steps: the substep's integrator (step dt/substeps_), the largest
+  // substep, and the outer terms' forces and torques of the last step.
+  std::optional<VelocityVerlet> substep_integrator_;
+  double substep_limit_ = 0.0;
+  std::int64_t substeps_ = 1;
+  std::vector<Vec3> outer_force_;
+  std::vector<Vec3> outer_torque_;
   DemOptions options_;
   std::optional<AdaptiveTimestep> adaptive_;
   std::optional<StiffnessRule> stiffness_rule_;

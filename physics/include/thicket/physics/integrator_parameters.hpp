@@ -1,7 +1,18 @@
 #pragma once
 #include <cstdint>
+#include <optional>
+#include <string>
 
 namespace thicket::physics {
+
+// integrator.multiple_timestep: r-RESPA (Tuckerman, Berne & Martyna, J. Chem. Phys. 97, 1990
+// (1992)): the `inner` term on substeps of the step, every other term once per step.
+struct MultipleTimestepParameters {
+  std::string inner = "contact";
+  // The largest substep; auto = safety x the inner term's own auto step (t_c/50 for contact).
+  double inner_timestep = 0.0;
+  bool inner_timestep_is_auto = true;
+};
 
 // The scene's `integrator` section; the member initialisers are its defaults
 // (dem_scene_parameters.cpp binds them to the keys).
@@ -16,6 +27,8 @@ struct IntegratorParameters {
   // rebuild rule a rebuild still comes only every few thousand steps in the reference scene,
   // and the list is ~25% shorter than at 0.3 (docs/benchmarks.md).
   double neighbour_skin = 0.15;
+  // Absent: one step for every term (velocity Verlet).
+  std::optional<MultipleTimestepParameters> multiple_timestep;
 };
 
 }  // namespace thicket::physics

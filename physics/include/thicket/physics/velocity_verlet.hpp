@@ -1,6 +1,7 @@
 #pragma once
 #include <algorithm>
 #include <cstddef>
+#include <span>
 
 #include "thicket/physics/lees_edwards_box.hpp"
 #include "thicket/physics/pair_force_buffers.hpp"  // min_particles_per_parallel_loop
@@ -24,6 +25,9 @@ class VelocityVerlet {
   // Between steps only (an adaptive run): the next kick-drift-kick uses the new size.
   void set_timestep(double timestep);
   void kick(ParticleSystem& particles) const;
+  // The same kick with forces and torques held apart from the particles' (a multiple-time-step
+  // run's once-per-step terms).
+  void kick(ParticleSystem& particles, std::span<const Vec3> force, std::span<const Vec3> torque) const;
   void drift(ParticleSystem& particles, LeesEdwardsBox& box) const;
   // The step's first kick and its drift in one pass over the particles, calling
   // between(k) for each particle after its kick and before its drift (with the half-step
