@@ -20,7 +20,28 @@ LubricationForce::LubricationForce(const LubricationParameters& parameters, doub
   if (!(largest_radius > 0.0)) throw std::invalid_argument("LubricationForce: largest radius must be positive");
 }
 
+void LubricationForce::prepare_coefficients(const ForceContext& context, const ParticleSystem& particles) {
+  if (coefficients_generation_ == context.pair_generation && !species_radius_.empty()) return;
+  coefficients_generation_ = context.pair_generation;
+  std::size_t species = 0;
+  for (const std::uint8_t s : particles.species) species = std::max<std::size_t>(species, s + 1u);
+  species_radius_.assign(species, -1.0);  // -1: no sphere of that species, so no pair matches
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    if (species_radius_[particles.species[k]] < 0.0) species_radius_[particles.species[k]] = particles.radius[k];
+  }
+  coefficients_.assign(species * species, LubricationCoefficients{});
+  for (std::size_t s = 0; s < species; ++s) {
+    for (std::size_t t = 0; t < species; ++t) {
+      if (species_radius_[s] > 0.0 && species_radius_[t] > 0.0) {
+        coefficients_[s * species + t] = lubrication_coefficients(parameters_.model, parameters_.viscosity,
+                                                                  species_radius_[s], species_radius_[t]);
+      }
+    }
+  }
+}
+
 void LubricationForce::add_forces(const ForceContext& context, ParticleSystem& particles) {
+  prepare_coefficients(context, particles);
   const std::size_t threads = context.buffers ? static_cast<std::size_t>(context.buffers->threads()) : 1;
   pairs_.resize(threads);
   for (auto& list : pairs_) list.value.clear();
@@ -40,6 +61,10 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
   const double gap_max = parameters_.gap_max;
   const double gap_min = parameters_.gap_min;
   const NeighbourPair* pairs = context.pairs.data();  // a local: see ContactForce::add_range
+  const std::uint8_t* species = particles.species.data();
+  const double* species_radius = species_radius_.data();
+  const LubricationCoefficients* table = coefficients_.data();
+  const std::size_t species_count = species_radius_.size();
   for (std::size_t p = begin; p < end; ++p) {
     const NeighbourPair& pair = pairs[p];
     const double a_i = radius[pair.i];
@@ -62,13 +87,21 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
     const Vec3 v_ij = frame.relative_velocity(velocity[pair.i], velocity[pair.j], pair.image);
     const double approach = v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z();
 
+    // The pair's gap-free coefficients from the table when its radii are its species' (always,
+    // for spheres made from the scene's diameters), else computed here: the same numbers.
+    const std::uint8_t s_i = species[pair.i];
+    const std::uint8_t s_j = species[pair.j];
+    const bool tabled = s_i < species_count && s_j < species_count && species_radius[s_i] == a_i &&
+                        species_radius[s_j] == a_j;
+    LubricationCoefficients computed;
+    if (!tabled) computed = lubrication_coefficients(parameters_.model, parameters_.viscosity, a_i, a_j);
+    const LubricationCoefficients& coefficients = tabled ? table[s_i * species_count + s_j] : computed;
     Vec3 force_on_i;
     if (!full) {
-      const double normal = squeeze_resistance(parameters_.viscosity, a_i, a_j, effective_gap) * approach;
+      const double normal = coefficients.squeeze / effective_gap * approach;
       force_on_i = Vec3(-normal * n.x(), -normal * n.y(), -normal * n.z());
     } else {
-      const LubricationResistance resistance =
-          lubrication_resistance(parameters_.model, parameters_.viscosity, a_i, a_j, effective_gap);
+      const LubricationResistance resistance = resistance_at(coefficients, effective_gap);
       force_on_i = -resistance.normal() * approach * n;
       const Vec3& omega_i = particles.angular_velocity[pair.i];
       const Vec3& omega_j = particles.angular_velocity[pair.j];

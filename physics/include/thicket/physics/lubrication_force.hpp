@@ -69,6 +69,15 @@ class LubricationForce final : public ForceTerm {
   void add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin, std::size_t end,
                  Vec3* force, Vec3* torque, std::vector<LubricatedPair>& lubricated) const;
 
+  // The gap-free part of each pair of sizes' resistances, computed once (not per pair and
+  // step: ten divisions a pair), for the particles' species: entry s_i * species + s_j, valid
+  // for a pair whose radii are those of its species (checked per pair; any other pair is
+  // computed directly). Remade at every new neighbour list.
+  void prepare_coefficients(const ForceContext& context, const ParticleSystem& particles);
+  std::vector<double> species_radius_;
+  std::vector<LubricationCoefficients> coefficients_;
+  std::int64_t coefficients_generation_ = -1;
+
   LubricationParameters parameters_;
   double reach_;
   std::vector<ThreadLocal<std::vector<LubricatedPair>>> pairs_;  // per thread; thread order is pair order
