@@ -284,10 +284,16 @@ TimescaleInputs choose_substep(const Settings& integrator_settings, const Integr
   const Settings& section = integrator_settings.section("multiple_timestep");
   std::vector<const ForceTerm*> inner;
   std::vector<const ForceTerm*> outer;
+  std::vector<std::string> split;  // terms whose touching pairs go with the inner term
   std::string names;
   for (const std::unique_ptr<ForceTerm>& term : terms) {
     (term->name() == multiple.inner ? inner : outer).push_back(term.get());
     names += (names.empty() ? "" : ", ") + std::string(term->name());
+  }
+  if (multiple.touching_pairs == TouchingPairsStep::inner && !inner.empty()) {
+    for (const ForceTerm* term : outer) {
+      if (term->splits_at_contact()) split.emplace_back(term->name());
+    }
   }
   if (inner.empty()) {
     section.fail("inner", "one of the scene's force terms (" + (names.empty() ? std::string("none") : names) + ")",
@@ -297,7 +303,12 @@ TimescaleInputs choose_substep(const Settings& integrator_settings, const Integr
     section.fail("inner", "a scene with a force term besides the inner one (multiple time steps need an outer term)",
                  multiple.inner + ", the only term");
   }
-  const TimescaleInputs inner_inputs = timescales_of(all, inner);
+  // The inner step also resolves the split terms' scales (their touching pairs are on it).
+  std::vector<const ForceTerm*> on_substeps = inner;
+  for (const ForceTerm* term : outer) {
+    if (std::find(split.begin(), split.end(), term->name()) != split.end()) on_substeps.push_back(term);
+  }
+  const TimescaleInputs inner_inputs = timescales_of(all, on_substeps);
   const std::vector<Timescale> inner_scales = model_timescales(inner_inputs);
   const std::optional<double> fixed =
       multiple.inner_timestep_is_auto ? std::nullopt : std::optional<double>(multiple.inner_timestep);
@@ -310,6 +321,7 @@ TimescaleInputs choose_substep(const Settings& integrator_settings, const Integr
   }
   MultipleTimestepOptions& chosen = options.multiple_timestep.emplace();
   chosen.inner_terms = {multiple.inner};
+  chosen.split_terms = split;
   chosen.substep_limit = choice.timestep;
   if (options.stiffness_rule && !fixed && inner_inputs.contact_stiffness) {
     chosen.substep_limit_for_stiffness = [inner_inputs, safety = integrator.safety](double stiffness) {
@@ -319,7 +331,8 @@ TimescaleInputs choose_substep(const Settings& integrator_settings, const Integr
   facts.emplace_back("substep_rule",
                      choice.automatic ? "auto: safety " + number_text(integrator.safety) + " x " +
                                             number_text(choice.limiting_fraction) + " x the " + choice.limiting_scale +
-                                            " (of " + multiple.inner + ", the inner term)"
+                                            " (of the terms on the substeps: " + multiple.inner +
+                                            (split.empty() ? std::string() : ", the touching pairs of the " + split.front()) + ")"
                                       : "fixed: at most " + number_text(choice.timestep));
   return timescales_of(all, outer);
 }

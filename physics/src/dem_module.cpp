@@ -57,15 +57,29 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
   }
   if (options_.multiple_timestep) {
     const MultipleTimestepOptions& multiple = *options_.multiple_timestep;
-    for (const std::string& name : multiple.inner_terms) {
-      if (std::none_of(terms_.begin(), terms_.end(), [&name](const auto& term) { return term->name() == name; })) {
-        throw std::invalid_argument("DemModule: the inner term '" + name + "' is not a force term of the module");
+    const auto named = [](const std::vector<std::string>& names, std::string_view name) {
+      return std::find(names.begin(), names.end(), name) != names.end();
+    };
+    for (const auto* names : {&multiple.inner_terms, &multiple.split_terms}) {
+      for (const std::string& name : *names) {
+        if (std::none_of(terms_.begin(), terms_.end(), [&name](const auto& term) { return term->name() == name; })) {
+          throw std::invalid_argument("DemModule: '" + name + "' is not a force term of the module");
+        }
       }
     }
     for (const auto& term : terms_) {
-      const bool inner = std::find(multiple.inner_terms.begin(), multiple.inner_terms.end(), term->name()) !=
-                         multiple.inner_terms.end();
-      (inner ? inner_terms_ : outer_terms_).push_back(term.get());
+      if (named(multiple.inner_terms, term->name())) {
+        inner_terms_.push_back({term.get(), PairPart::all});
+      } else if (named(multiple.split_terms, term->name())) {
+        if (!term->splits_at_contact()) {
+          throw std::invalid_argument("DemModule: the term '" + std::string(term->name()) +
+                                      "' cannot evaluate its touching pairs apart");
+        }
+        inner_terms_.push_back({term.get(), PairPart::touching});
+        outer_terms_.push_back({term.get(), PairPart::apart});
+      } else {
+        outer_terms_.push_back({term.get(), PairPart::all});
+      }
     }
     if (outer_terms_.empty()) throw std::invalid_argument("DemModule: multiple time steps need a term on the outer step");
     if (!(multiple.substep_limit > 0.0)) throw std::invalid_argument("DemModule: the substep limit must be positive");
@@ -75,7 +89,7 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
     outer_torque_.assign(particles_.size(), Vec3::Zero());
     set_timestep(options_.timestep);
   } else {
-    for (const auto& term : terms_) inner_terms_.push_back(term.get());
+    for (const auto& term : terms_) inner_terms_.push_back({term.get(), PairPart::all});
   }
   wrap_into_box(particles_);
   // The one place that decides whether a fluid is modelled: any hydrodynamic term says so.
@@ -147,13 +161,16 @@ void DemModule::rebuild_neighbours() {
   neighbours_->build(particles_.position, particles_.radius, box_);
 }
 
-void DemModule::evaluate_forces(std::span<ForceTerm* const> terms, double dt, bool advance_history) {
+void DemModule::evaluate_forces(std::span<const TermCall> calls, double dt, bool advance_history) {
   particles_.clear_forces();
   ForceContext context = force_context(dt);
   context.advance_history = advance_history;
   const bool threaded = buffers_.threads() > 1 && context.pairs.size() >= min_pairs_per_parallel_loop;
   if (threaded) buffers_.prepare(particles_.size());
-  for (ForceTerm* term : terms) term->add_forces(context, particles_);
+  for (const TermCall& call : calls) {
+    context.part = call.part;
+    call.term->add_forces(context, particles_);
+  }
   if (threaded) buffers_.add_into(particles_);
 }
 
@@ -455,9 +472,14 @@ std::vector<std::pair<std::string, std::string>> DemModule::facts() const {
     facts.emplace_back("timestep_changes", adapted.str());
   }
   if (substep_integrator_) {
-    const auto names = [](const std::vector<ForceTerm*>& group) {
+    const auto names = [](const std::vector<TermCall>& group) {
       std::string text;
-      for (const ForceTerm* term : group) text += (text.empty() ? "" : ", ") + std::string(term->name());
+      for (const TermCall& call : group) {
+        text += (text.empty() ? "" : ", ") + std::string(call.term->name()) +
+                (call.part == PairPart::touching ? " (touching pairs)"
+                 : call.part == PairPart::apart  ? " (pairs apart)"
+                                                 : "");
+      }
       return text;
     };
     std::ostringstream multiple;

@@ -59,6 +59,11 @@ ParameterBinding<MultipleTimestepParameters> multiple_timestep_binding() {
   respa.text(&P::inner, "inner",
              "the force term on the inner step (the stiffest: its time scale sets the substep); every other term "
              "acts once per step, which then follows their time scales alone");
+  respa.choice(&P::touching_pairs, "touching_pairs",
+               "inner: the touching pairs of the other pair terms that can take them apart (the lubrication acting "
+               "in overlap, the contacts' only dashpot) act on the substeps with the contacts; outer: once per step "
+               "with the rest (the contacts' damping then comes in kicks one step apart)",
+               {{"inner", TouchingPairsStep::inner}, {"outer", TouchingPairsStep::outer}});
   respa
       .real_or_auto(&P::inner_timestep, &P::inner_timestep_is_auto, "inner_timestep",
                     "the largest substep; auto = integrator.safety x the inner term's auto step (t_c/50 for contact); "

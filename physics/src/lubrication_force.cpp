@@ -30,11 +30,15 @@ void LubricationForce::prepare_coefficients(const ForceContext& context, const P
     if (species_radius_[particles.species[k]] < 0.0) species_radius_[particles.species[k]] = particles.radius[k];
   }
   coefficients_.assign(species * species, LubricationCoefficients{});
+  at_gap_min_.assign(species * species, LubricationResistance{});
   for (std::size_t s = 0; s < species; ++s) {
     for (std::size_t t = 0; t < species; ++t) {
       if (species_radius_[s] > 0.0 && species_radius_[t] > 0.0) {
-        coefficients_[s * species + t] = lubrication_coefficients(parameters_.model, parameters_.viscosity,
-                                                                  species_radius_[s], species_radius_[t]);
+        const LubricationCoefficients c = lubrication_coefficients(parameters_.model, parameters_.viscosity,
+                                                                   species_radius_[s], species_radius_[t]);
+        coefficients_[s * species + t] = c;
+        // h_min as the force loop computes it: gap_min times 0.5 (a_i + a_j).
+        at_gap_min_[s * species + t] = resistance_at(c, parameters_.gap_min * c.mean_radius);
       }
     }
   }
@@ -43,10 +47,16 @@ void LubricationForce::prepare_coefficients(const ForceContext& context, const P
 void LubricationForce::add_forces(const ForceContext& context, ParticleSystem& particles) {
   prepare_coefficients(context, particles);
   const std::size_t threads = context.buffers ? static_cast<std::size_t>(context.buffers->threads()) : 1;
-  pairs_.resize(threads);
-  for (auto& list : pairs_) list.value.clear();
+  // A whole evaluation replaces both parts' records; a part's only its own.
+  for (std::size_t k = 0; k < pairs_.size(); ++k) {
+    const bool replaced = context.part == PairPart::all || (k == 1) == (context.part == PairPart::touching);
+    if (!replaced) continue;
+    pairs_[k].resize(threads);
+    for (auto& list : pairs_[k]) list.value.clear();
+  }
+  auto& records = pairs_[context.part == PairPart::touching ? 1 : 0];
   for_pair_ranges(context, particles, [&](int thread, std::size_t begin, std::size_t end, Vec3* force, Vec3* torque) {
-    add_range(context, particles, begin, end, force, torque, pairs_[static_cast<std::size_t>(thread)].value);
+    add_range(context, particles, begin, end, force, torque, records[static_cast<std::size_t>(thread)].value);
   });
 }
 
@@ -64,6 +74,7 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
   const std::uint8_t* species = particles.species.data();
   const double* species_radius = species_radius_.data();
   const LubricationCoefficients* table = coefficients_.data();
+  const LubricationResistance* table_at_gap_min = at_gap_min_.data();
   const std::size_t species_count = species_radius_.size();
   for (std::size_t p = begin; p < end; ++p) {
     const NeighbourPair& pair = pairs[p];
@@ -78,11 +89,15 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
     const double rz = branch.z();
     const double distance_sq = rx * rx + ry * ry + rz * rz;
     if (distance_sq >= reach * reach) continue;  // h >= h_max: cut to zero, no shift
+    const bool is_touching = distance_sq < touching * touching;  // as ContactForce decides it
+    if (context.part != PairPart::all && is_touching != (context.part == PairPart::touching)) continue;
 
     const double distance = std::sqrt(distance_sq);
     const double inverse = 1.0 / distance;
     const Vec3 n(rx * inverse, ry * inverse, rz * inverse);
-    const double effective_gap = std::max(distance - touching, gap_min * mean_radius);
+    const double regularised_gap = gap_min * mean_radius;
+    const bool at_gap_min = !(distance - touching > regularised_gap);
+    const double effective_gap = at_gap_min ? regularised_gap : distance - touching;
     // v_ij = v_i - v_j(image): the Lees-Edwards image velocity included.
     const Vec3 v_ij = frame.relative_velocity(velocity[pair.i], velocity[pair.j], pair.image);
     const double approach = v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z();
@@ -93,15 +108,21 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
     const std::uint8_t s_j = species[pair.j];
     const bool tabled = s_i < species_count && s_j < species_count && species_radius[s_i] == a_i &&
                         species_radius[s_j] == a_j;
-    LubricationCoefficients computed;
-    if (!tabled) computed = lubrication_coefficients(parameters_.model, parameters_.viscosity, a_i, a_j);
-    const LubricationCoefficients& coefficients = tabled ? table[s_i * species_count + s_j] : computed;
+    const std::size_t entry = s_i * species_count + s_j;
+    // At h_min (touching pairs among them) the resistances are the table's, as computed there.
+    LubricationResistance resistance;
+    if (tabled && at_gap_min) {
+      resistance = table_at_gap_min[entry];
+    } else if (tabled) {
+      resistance = resistance_at(table[entry], effective_gap);
+    } else {
+      resistance = lubrication_resistance(parameters_.model, parameters_.viscosity, a_i, a_j, effective_gap);
+    }
     Vec3 force_on_i;
     if (!full) {
-      const double normal = coefficients.squeeze / effective_gap * approach;
+      const double normal = resistance.squeeze * approach;
       force_on_i = Vec3(-normal * n.x(), -normal * n.y(), -normal * n.z());
     } else {
-      const LubricationResistance resistance = resistance_at(coefficients, effective_gap);
       force_on_i = -resistance.normal() * approach * n;
       const Vec3& omega_i = particles.angular_velocity[pair.i];
       const Vec3& omega_j = particles.angular_velocity[pair.j];
@@ -128,13 +149,13 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
     f_j.z() -= force_on_i.z();
 
     // "Touching" by the test ContactForce uses, so the records of the same pairs are annotated.
-    lubricated.push_back({pair.i, pair.j, branch, force_on_i, distance_sq < touching * touching});
+    lubricated.push_back({pair.i, pair.j, branch, force_on_i, is_touching});
   }
 }
 
 std::vector<LubricatedPair> LubricationForce::pairs() const {
   std::vector<LubricatedPair> all;
-  for (const auto& list : pairs_) all.insert(all.end(), list.value.begin(), list.value.end());
+  for_each_pair([&all](const LubricatedPair& pair) { all.push_back(pair); });
   return all;
 }
 
@@ -142,40 +163,34 @@ void LubricationForce::add_stress(const ForceContext& context, const ParticleSys
                                   StressParts& stress) const {
   (void)particles;
   Mat3 sum = Mat3::Zero();
-  for (const auto& list : pairs_) {
-    for (const LubricatedPair& pair : list.value) sum += pair.branch * pair.force_on_i.transpose();
-  }
+  for_each_pair([&sum](const LubricatedPair& pair) { sum += pair.branch * pair.force_on_i.transpose(); });
   stress.lubrication += 0.5 * (sum + sum.transpose()) / context.box.volume();
 }
 
 void LubricationForce::describe_near_contacts(const ParticleSystem& particles,
                                               std::vector<ContactRecord>& near) const {
-  for (const auto& list : pairs_) {
-    for (const LubricatedPair& pair : list.value) {
-      if (pair.touching) continue;
-      const double touching = particles.radius[pair.i] + particles.radius[pair.j];
-      const double distance = pair.branch.norm();
-      const double gap = distance - touching;
-      if (!(gap < parameters_.gap_min * 0.5 * touching)) continue;
-      ContactRecord record;
-      record.i = pair.i;
-      record.j = pair.j;
-      record.branch = pair.branch;
-      record.overlap = -gap;
-      record.normal_lubrication = -pair.force_on_i.dot(pair.branch / distance);
-      near.push_back(record);
-    }
-  }
+  for_each_pair([&](const LubricatedPair& pair) {
+    if (pair.touching) return;
+    const double touching = particles.radius[pair.i] + particles.radius[pair.j];
+    const double distance = pair.branch.norm();
+    const double gap = distance - touching;
+    if (!(gap < parameters_.gap_min * 0.5 * touching)) return;
+    ContactRecord record;
+    record.i = pair.i;
+    record.j = pair.j;
+    record.branch = pair.branch;
+    record.overlap = -gap;
+    record.normal_lubrication = -pair.force_on_i.dot(pair.branch / distance);
+    near.push_back(record);
+  });
 }
 
 void LubricationForce::annotate_contacts(std::vector<ContactRecord>& contacts) const {
   // The touching pairs sorted by (i, j), so the records may come in any order.
   std::vector<const LubricatedPair*> touching;
-  for (const auto& list : pairs_) {
-    for (const LubricatedPair& pair : list.value) {
-      if (pair.touching) touching.push_back(&pair);
-    }
-  }
+  for_each_pair([&touching](const LubricatedPair& pair) {
+    if (pair.touching) touching.push_back(&pair);
+  });
   const auto key_of = [](const LubricatedPair* pair) { return std::make_tuple(pair->i, pair->j); };
   std::sort(touching.begin(), touching.end(),
             [&](const LubricatedPair* p, const LubricatedPair* q) { return key_of(p) < key_of(q); });

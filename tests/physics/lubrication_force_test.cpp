@@ -251,27 +251,30 @@ TEST(LubricationForce, FullModelMatchesTheSpecsFormulasForOneConfiguration) {
 TEST(LubricationForce, TheSizesTableGivesBitwiseThePairsOwnResistances) {
   // The force loop takes each pair's gap-free coefficients from a table per pair of species;
   // a pair whose radii are not its species' (here: both spheres labelled species 0) is
-  // computed directly. Both ways give the same bits, in both models, for both label orders.
+  // computed directly. Both ways give the same bits, in both models, for both label orders,
+  // apart (h = 0.015) and in overlap (at h_min: the table of resistances there).
   for (const LubricationModel model : {LubricationModel::normal, LubricationModel::full}) {
     for (const bool swap : {false, true}) {
-      const double a_i = swap ? 0.7 : 0.5;
-      const double a_j = swap ? 0.5 : 0.7;
-      const Vec3 n = Vec3(0.6, -0.3, 0.2).normalized();
-      const std::vector<ParticleSeed> seeds{
-          sphere(0, 2 * a_i, Vec3(4, 5, 5), Vec3(0.5, -0.15, 0.15), Vec3(0.3, 1.1, -0.7)),
-          sphere(1, 2 * a_j, Vec3(4, 5, 5) + (a_i + a_j + 0.015) * n, Vec3(0.1, 0.05, -0.2), Vec3(-0.5, 0.2, 0.9))};
-      const auto run = [&](bool relabel) {
-        ParticleSystem particles = make_particles(seeds, 1.0);
-        if (relabel) particles.species.assign(particles.size(), 0);
-        LubricationForce term(LubricationParameters{model, 1.3, 1e-3, 0.05}, 0.7);
-        const std::vector<NeighbourPair> pairs{{0, 1}};
-        term.add_forces(ForceContext{quiescent_box, pairs, 1e-5}, particles);
-        return std::array<Vec3, 3>{particles.force[0], particles.torque[0], particles.torque[1]};
-      };
-      const auto tabled = run(false);
-      const auto direct = run(true);
-      for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(tabled[k], direct[k]) << k;
-      EXPECT_GT(tabled[0].norm(), 0.0);
+      for (const double gap : {0.015, -0.01}) {
+        const double a_i = swap ? 0.7 : 0.5;
+        const double a_j = swap ? 0.5 : 0.7;
+        const Vec3 n = Vec3(0.6, -0.3, 0.2).normalized();
+        const std::vector<ParticleSeed> seeds{
+            sphere(0, 2 * a_i, Vec3(4, 5, 5), Vec3(0.5, -0.15, 0.15), Vec3(0.3, 1.1, -0.7)),
+            sphere(1, 2 * a_j, Vec3(4, 5, 5) + (a_i + a_j + gap) * n, Vec3(0.1, 0.05, -0.2), Vec3(-0.5, 0.2, 0.9))};
+        const auto run = [&](bool relabel) {
+          ParticleSystem particles = make_particles(seeds, 1.0);
+          if (relabel) particles.species.assign(particles.size(), 0);
+          LubricationForce term(LubricationParameters{model, 1.3, 1e-3, 0.05}, 0.7);
+          const std::vector<NeighbourPair> pairs{{0, 1}};
+          term.add_forces(ForceContext{quiescent_box, pairs, 1e-5}, particles);
+          return std::array<Vec3, 3>{particles.force[0], particles.torque[0], particles.torque[1]};
+        };
+        const auto tabled = run(false);
+        const auto direct = run(true);
+        for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(tabled[k], direct[k]) << k << " at gap " << gap;
+        EXPECT_GT(tabled[0].norm(), 0.0);
+      }
     }
   }
 }

@@ -13,6 +13,7 @@
 #include "thicket/framework/hdf5_output.hpp"
 #include "thicket/framework/state_reader.hpp"
 #include "thicket/physics/dem_module.hpp"
+#include "thicket/physics/lubrication_force.hpp"
 #include "thicket/physics/stokes_drag.hpp"
 
 namespace thicket::physics {
@@ -218,6 +219,47 @@ TEST(MultipleTimestep, ACheckpointCarriesTheOuterForces) {
   }
 }
 
+TEST(MultipleTimestep, TheLubricationsTouchingPairsAndTheOthersAddUpToTheWhole) {
+  // With `touching_pairs: inner` the lubrication is evaluated in two parts, on different steps;
+  // at one state the two parts' forces, torques and stress are the whole evaluation's (to the
+  // rounding of adding the pairs in two groups), and a part leaves the other's records alone.
+  testing::ShearedState state = testing::sheared_state(7, 0.35);
+  ParticleSystem& particles = state.particles;
+  for (double& a : particles.radius) a *= 1.1;  // phi 0.47: overlapping pairs as well as gaps
+  const LeesEdwardsBox box(state.box_size, 1.0);
+  NeighbourList list(0.05 * 0.77, 0.15, 1);
+  list.build(particles.position, particles.radius, box);
+  const LubricationParameters parameters{LubricationModel::full, 1.0, 1e-2, 0.05};
+  ForceContext context{box, list.pairs(), 1e-4};
+  context.frame = list.frame(box);
+  const auto evaluate = [&](LubricationForce& term, PairPart part) {
+    particles.clear_forces();
+    context.part = part;
+    term.add_forces(context, particles);
+    return std::pair{particles.force, particles.torque};
+  };
+  LubricationForce whole(parameters, 0.77);
+  const auto [force, torque] = evaluate(whole, PairPart::all);
+  LubricationForce split(parameters, 0.77);
+  const auto [touching_force, touching_torque] = evaluate(split, PairPart::touching);
+  const auto [apart_force, apart_torque] = evaluate(split, PairPart::apart);
+  std::size_t touching = 0;
+  for (const LubricatedPair& pair : split.pairs()) touching += pair.touching ? 1 : 0;
+  ASSERT_GT(touching, 10u) << "the state should have touching pairs";
+  ASSERT_EQ(split.pairs().size(), whole.pairs().size());
+  double largest = 0.0;
+  for (std::size_t k = 0; k < particles.size(); ++k) largest = std::max(largest, force[k].norm());
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    EXPECT_LT((touching_force[k] + apart_force[k] - force[k]).norm(), 1e-13 * largest) << k;
+    EXPECT_LT((touching_torque[k] + apart_torque[k] - torque[k]).norm(), 1e-13 * largest) << k;
+  }
+  StressParts whole_stress;
+  StressParts split_stress;
+  whole.add_stress(context, particles, whole_stress);
+  split.add_stress(context, particles, split_stress);
+  EXPECT_LT((whole_stress.lubrication - split_stress.lubrication).norm(), 1e-13 * whole_stress.lubrication.norm());
+}
+
 using MultipleTimestepScene = SceneFixture;
 
 constexpr const char* lubricated_scene = R"(
@@ -246,6 +288,13 @@ TEST_F(MultipleTimestepScene, TheStepFollowsTheOuterTermsAndTheSubstepTheInnerOn
     if (key == "timestep_rule") step_rule = value;
   }
   EXPECT_NE(step_rule.find("viscous time"), std::string::npos) << step_rule;
+  // By default the lubrication of the touching pairs goes with the contacts.
+  std::string split;
+  for (const auto& [key, value] : module->facts()) {
+    if (key == "multiple_timestep") split = value;
+  }
+  EXPECT_NE(split.find("contact, lubrication (touching pairs) on"), std::string::npos) << split;
+  EXPECT_NE(split.find("drag, lubrication (pairs apart) once per step"), std::string::npos) << split;
   EXPECT_EQ(dem.substeps(), static_cast<std::int64_t>(std::ceil(dem.timestep() / substep_limit)));
   EXPECT_GE(dem.substeps(), 2);
 }

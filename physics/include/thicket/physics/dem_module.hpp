@@ -28,6 +28,9 @@ namespace thicket::physics {
 // "Multiple time steps").
 struct MultipleTimestepOptions {
   std::vector<std::string> inner_terms;
+  // Terms whose touching pairs act on the inner step and their other pairs on the outer one
+  // (ForceTerm::splits_at_contact: the lubrication, the contacts' dashpot).
+  std::vector<std::string> split_terms;
   // The largest substep: a step of dt takes ceil(dt/substep_limit) equal substeps.
   double substep_limit = 0.0;
   // With a stiffness rule and a stiff inner term, the substep limit at a given k_n.
@@ -122,8 +125,13 @@ class DemModule final : public PhysicsModule {
   void settle_positions(double time);
   void rebuild_neighbours();
   void wrap_into_box(ParticleSystem& particles) const;
-  // The forces of `terms` into the particles' arrays (cleared first), evaluated with step `dt`.
-  void evaluate_forces(std::span<ForceTerm* const> terms, double dt, bool advance_history = true);
+  // A term to evaluate, and which of its pairs.
+  struct TermCall {
+    ForceTerm* term = nullptr;
+    PairPart part = PairPart::all;
+  };
+  // The forces of `calls` into the particles' arrays (cleared first), evaluated with step `dt`.
+  void evaluate_forces(std::span<const TermCall> calls, double dt, bool advance_history = true);
   // Every term's forces: with multiple time steps the outer terms' into outer_force_.
   void evaluate_all_forces(bool advance_history);
   void evaluate_outer_forces(bool advance_history = true);
@@ -143,8 +151,8 @@ class DemModule final : public PhysicsModule {
   std::vector<std::unique_ptr<ForceTerm>> terms_;
   // With multiple time steps the inner and the outer terms, each in the registry's order;
   // without, every term is an inner one.
-  std::vector<ForceTerm*> inner_terms_;
-  std::vector<ForceTerm*> outer_terms_;
+  std::vector<TermCall> inner_terms_;
+  std::vector<TermCall> outer_terms_;
   std::optional<NeighbourList> neighbours_;
   PairForceBuffers buffers_;
   std::optional<double> fluid_viscosity_;

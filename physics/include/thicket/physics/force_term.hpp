@@ -20,6 +20,15 @@ namespace thicket::physics {
 
 class PairForceBuffers;
 
+// Which of its pairs a pair term evaluates. Multiple time steps can put the touching pairs of a
+// term (the lubrication acting in overlap: the contacts' dashpot) on the inner step with the
+// contacts, and its other pairs on the outer step (ForceTerm::splits_at_contact).
+enum class PairPart {
+  all,
+  touching,  // |r| < a_i + a_j, decided as ContactForce decides it
+  apart,     // the others
+};
+
 // What a force term sees when it evaluates: the box (offset at the current time) and, when
 // any pair term is present, the neighbour pairs (empty otherwise).
 struct ForceContext {
@@ -39,6 +48,8 @@ struct ForceContext {
   std::int64_t pair_generation = 0;
   // The per-thread force accumulators of a pair loop on several threads; null: one thread.
   PairForceBuffers* buffers = nullptr;
+  // Anything but `all` only for a term that splits_at_contact().
+  PairPart part = PairPart::all;
 
   [[nodiscard]] PairFrame pair_frame() const { return frame ? *frame : PairFrame::wrapped(box); }
 };
@@ -123,6 +134,9 @@ class ForceTerm {
     (void)springs;
     return false;
   }
+  // True if add_forces honours ForceContext::part, keeping the last evaluation of each part
+  // (touching, apart) for the stress and the records; a term that does not is evaluated whole.
+  [[nodiscard]] virtual bool splits_at_contact() const { return false; }
   // Throws SimulationError if the last add_forces left something beyond its bound.
   virtual void check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const {
     (void)guard;

@@ -7,8 +7,13 @@ namespace thicket::physics {
 
 // integrator.multiple_timestep: r-RESPA (Tuckerman, Berne & Martyna, J. Chem. Phys. 97, 1990
 // (1992)): the `inner` term on substeps of the step, every other term once per step.
+enum class TouchingPairsStep { inner, outer };
+
 struct MultipleTimestepParameters {
   std::string inner = "contact";
+  // Where the touching pairs of a term that can evaluate them apart (the lubrication acting in
+  // overlap, the contacts' dashpot) act: on the substeps with the contacts, or once per step.
+  TouchingPairsStep touching_pairs = TouchingPairsStep::inner;
   // The largest substep; auto = safety x the inner term's own auto step (t_c/50 for contact).
   double inner_timestep = 0.0;
   bool inner_timestep_is_auto = true;

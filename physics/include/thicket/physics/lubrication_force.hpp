@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string_view>
@@ -50,6 +51,8 @@ class LubricationForce final : public ForceTerm {
                                                     parameters_.model == LubricationModel::full};
   }
   void add_forces(const ForceContext& context, ParticleSystem& particles) override;
+  // The touching pairs and the others can be evaluated apart (multiple time steps).
+  [[nodiscard]] bool splits_at_contact() const override { return true; }
   // No memory between steps (the pairs of an evaluation are found anew at the next).
   [[nodiscard]] bool resumable() const override { return true; }
   // sigma^L = (1/V) sum_pairs sym(r_ij (x) F^L_i), the convention of ContactForce::add_stress.
@@ -68,6 +71,15 @@ class LubricationForce final : public ForceTerm {
   // Pairs [begin, end): one thread's share, adding into `force` and `torque`.
   void add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin, std::size_t end,
                  Vec3* force, Vec3* torque, std::vector<LubricatedPair>& lubricated) const;
+  // Every pair of the last evaluation of each part, in pair order within a part.
+  template <class Visit>
+  void for_each_pair(Visit&& visit) const {
+    for (const auto& part : pairs_) {
+      for (const auto& list : part) {
+        for (const LubricatedPair& pair : list.value) visit(pair);
+      }
+    }
+  }
 
   // The gap-free part of each pair of sizes' resistances, computed once (not per pair and
   // step: ten divisions a pair), for the particles' species: entry s_i * species + s_j, valid
@@ -76,11 +88,16 @@ class LubricationForce final : public ForceTerm {
   void prepare_coefficients(const ForceContext& context, const ParticleSystem& particles);
   std::vector<double> species_radius_;
   std::vector<LubricationCoefficients> coefficients_;
+  // The resistances at the regularised gap h_min, where every touching pair and every pair
+  // closer than h_min is (the same for all of them: the contacts' dashpot).
+  std::vector<LubricationResistance> at_gap_min_;
   std::int64_t coefficients_generation_ = -1;
 
   LubricationParameters parameters_;
   double reach_;
-  std::vector<ThreadLocal<std::vector<LubricatedPair>>> pairs_;  // per thread; thread order is pair order
+  // The pairs of the last evaluation, per thread (thread order is pair order): [0] of the whole
+  // list or of its pairs apart, [1] of its touching pairs when they were evaluated on their own.
+  std::array<std::vector<ThreadLocal<std::vector<LubricatedPair>>>, 2> pairs_;
 };
 
 }  // namespace thicket::physics
