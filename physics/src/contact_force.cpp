@@ -110,9 +110,10 @@ void ContactForce::add_forces(const ForceContext& context, ParticleSystem& parti
   deepest_.resize(threads);
   for (auto& list : contacts_) list.value.clear();
   for (auto& deepest : deepest_) deepest.value.reset();
+  for (TouchingPairRider* rider : context.riders) rider->begin_touching(context, particles, threads);
   for_pair_ranges(context, particles, [&](int thread, std::size_t begin, std::size_t end, Vec3* force, Vec3* torque) {
     const auto t = static_cast<std::size_t>(thread);
-    add_range(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value);
+    add_range(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value, thread);
   });
 }
 
@@ -120,7 +121,7 @@ void ContactForce::add_forces(const ForceContext& context, ParticleSystem& parti
 // the shuffles they need cost more than the arithmetic (callgrind, docs/benchmarks.md).
 void ContactForce::add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin,
                              std::size_t end, Vec3* force, Vec3* torque, std::vector<TouchingPair>& touching,
-                             std::optional<std::size_t>& deepest) {
+                             std::optional<std::size_t>& deepest, int thread) {
   // The frictionless fast path: no history is looked up, kept or updated.
   const bool with_friction = frictional();
   const PairFrame& frame = frame_;
@@ -187,6 +188,10 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
     f_j.x() -= fx;
     f_j.y() -= fy;
     f_j.z() -= fz;
+    if (!context.riders.empty()) {
+      const TouchingPairGeometry geometry{pair.i, pair.j, branch, n, v_ij};
+      for (TouchingPairRider* rider : context.riders) rider->add_touching(particles, geometry, force, torque, thread);
+    }
 
     const double fraction = overlap / (2.0 * std::min(a_i, a_j));
     if (fraction > deepest_fraction) {

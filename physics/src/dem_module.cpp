@@ -67,20 +67,35 @@ DemModule::DemModule(ParticleSystem particles, LeesEdwardsBox box, std::vector<s
         }
       }
     }
-    for (const auto& term : terms_) {
+    // The inner term that owns contacts carries the split terms' touching pairs in its own
+    // loop where they can ride along (one pass over the pairs per substep, not two).
+    std::size_t carrier = terms_.size();
+    for (std::size_t t = 0; t < terms_.size(); ++t) {
+      if (named(multiple.inner_terms, terms_[t]->name()) && terms_[t]->carries_riders()) carrier = t;
+    }
+    std::vector<TermCall> touching_calls;
+    for (std::size_t t = 0; t < terms_.size(); ++t) {
+      ForceTerm* term = terms_[t].get();
       if (named(multiple.inner_terms, term->name())) {
-        inner_terms_.push_back({term.get(), PairPart::all});
+        inner_terms_.push_back({term, PairPart::all});
       } else if (named(multiple.split_terms, term->name())) {
         if (!term->splits_at_contact()) {
           throw std::invalid_argument("DemModule: the term '" + std::string(term->name()) +
                                       "' cannot evaluate its touching pairs apart");
         }
-        inner_terms_.push_back({term.get(), PairPart::touching});
-        outer_terms_.push_back({term.get(), PairPart::apart});
+        if (carrier < terms_.size() && term->touching_rider()) {
+          riders_.push_back(term->touching_rider());
+          rider_names_.emplace_back(term->name());
+        } else {
+          touching_calls.push_back({term, PairPart::touching});
+        }
+        outer_terms_.push_back({term, PairPart::apart});
       } else {
-        outer_terms_.push_back({term.get(), PairPart::all});
+        outer_terms_.push_back({term, PairPart::all});
       }
     }
+    for (TermCall& call : inner_terms_) call.with_riders = !riders_.empty() && call.term == terms_[carrier].get();
+    inner_terms_.insert(inner_terms_.end(), touching_calls.begin(), touching_calls.end());
     if (outer_terms_.empty()) throw std::invalid_argument("DemModule: multiple time steps need a term on the outer step");
     if (!(multiple.substep_limit > 0.0)) throw std::invalid_argument("DemModule: the substep limit must be positive");
     substep_limit_ = multiple.substep_limit;
@@ -161,14 +176,17 @@ void DemModule::rebuild_neighbours() {
   neighbours_->build(particles_.position, particles_.radius, box_);
 }
 
-void DemModule::evaluate_forces(std::span<const TermCall> calls, double dt, bool advance_history) {
+void DemModule::evaluate_forces(std::span<const TermCall> calls, double dt, bool advance_history,
+                                bool keep_records) {
   particles_.clear_forces();
   ForceContext context = force_context(dt);
   context.advance_history = advance_history;
+  context.keep_records = keep_records;
   const bool threaded = buffers_.threads() > 1 && context.pairs.size() >= min_pairs_per_parallel_loop;
   if (threaded) buffers_.prepare(particles_.size());
   for (const TermCall& call : calls) {
     context.part = call.part;
+    context.riders = call.with_riders ? std::span<TouchingPairRider* const>(riders_) : std::span<TouchingPairRider* const>{};
     call.term->add_forces(context, particles_);
   }
   if (threaded) buffers_.add_into(particles_);
@@ -262,7 +280,7 @@ void DemModule::step() {
     for (std::int64_t k = 1; k <= substeps_; ++k) {
       kick_and_drift(substep);
       settle_positions(step_start + static_cast<double>(k) * substep.timestep());
-      evaluate_forces(inner_terms_, substep.timestep());
+      evaluate_forces(inner_terms_, substep.timestep(), /*advance_history=*/true, /*keep_records=*/k == substeps_);
       substep.kick(particles_);
     }
     evaluate_outer_forces();
@@ -472,13 +490,17 @@ std::vector<std::pair<std::string, std::string>> DemModule::facts() const {
     facts.emplace_back("timestep_changes", adapted.str());
   }
   if (substep_integrator_) {
-    const auto names = [](const std::vector<TermCall>& group) {
+    const auto names = [this](const std::vector<TermCall>& group) {
       std::string text;
       for (const TermCall& call : group) {
         text += (text.empty() ? "" : ", ") + std::string(call.term->name()) +
                 (call.part == PairPart::touching ? " (touching pairs)"
                  : call.part == PairPart::apart  ? " (pairs apart)"
                                                  : "");
+        // The riders' touching pairs are added in this term's own pair loop.
+        if (call.with_riders) {
+          for (const std::string& rider : rider_names_) text += ", " + rider + " (touching pairs)";
+        }
       }
       return text;
     };

@@ -60,9 +60,9 @@ ParameterBinding<MultipleTimestepParameters> multiple_timestep_binding() {
              "the force term on the inner step (the stiffest: its time scale sets the substep); every other term "
              "acts once per step, which then follows their time scales alone");
   respa.choice(&P::touching_pairs, "touching_pairs",
-               "inner: the touching pairs of the other pair terms that can take them apart (the lubrication acting "
-               "in overlap, the contacts' only dashpot) act on the substeps with the contacts; outer: once per step "
-               "with the rest (the contacts' damping then comes in kicks one step apart)",
+               "inner: the normal lubrication of the touching pairs (in overlap at h_min: the contacts' only "
+               "dashpot) acts on the substeps with the contacts, its other parts once per step; outer: the whole "
+               "lubrication once per step (the contacts' damping then comes in kicks one step apart)",
                {{"inner", TouchingPairsStep::inner}, {"outer", TouchingPairsStep::outer}});
   respa
       .real_or_auto(&P::inner_timestep, &P::inner_timestep_is_auto, "inner_timestep",

@@ -60,6 +60,83 @@ void LubricationForce::add_forces(const ForceContext& context, ParticleSystem& p
   });
 }
 
+// The pair's force on i from its resistances, added to both spheres with their torques.
+Vec3 LubricationForce::add_pair_force(PairShare share, bool full, const LubricationResistance& resistance,
+                                      const Vec3& n, const Vec3& v_ij, double approach, std::uint32_t i,
+                                      std::uint32_t j, const ParticleSystem& particles, Vec3* force, Vec3* torque) {
+  Vec3 force_on_i;
+  if (!full) {
+    const double normal = resistance.squeeze * approach;
+    force_on_i = Vec3(-normal * n.x(), -normal * n.y(), -normal * n.z());
+  } else if (share == PairShare::normal) {
+    force_on_i = -resistance.normal() * approach * n;
+  } else {
+    // The whole pair force, or (share: the rest) all of it but the normal resistance's.
+    force_on_i = share == PairShare::whole ? Vec3(-resistance.normal() * approach * n) : Vec3::Zero();
+    const Vec3& omega_i = particles.angular_velocity[i];
+    const Vec3& omega_j = particles.angular_velocity[j];
+    const Vec3 tangential_velocity = v_ij - approach * n;
+    force_on_i += -resistance.shear * tangential_velocity + resistance.pump_i * omega_i.cross(n) +
+                  resistance.pump_j * omega_j.cross(n);
+    // The torque on j is the torque on i with i <-> j: n -> -n and v_ij -> v_ji, so
+    // v_ji x (-n) = v_ij x n, and beta -> 1/beta turns Y^B_11 into Y^B_21 and Y^C_11 into
+    // Y^C_11 seen from j (Y^C_12 is symmetric).
+    const Vec3 slide = v_ij.cross(n);
+    const auto tangential = [&n](const Vec3& w) { return Vec3(w - w.dot(n) * n); };
+    torque[i] +=
+        -resistance.pump_i * slide - tangential(resistance.rotation_i * omega_i + resistance.rotation_ij * omega_j);
+    torque[j] +=
+        -resistance.pump_j * slide - tangential(resistance.rotation_j * omega_j + resistance.rotation_ij * omega_i);
+  }
+  Vec3& f_i = force[i];
+  Vec3& f_j = force[j];
+  f_i.x() += force_on_i.x();
+  f_i.y() += force_on_i.y();
+  f_i.z() += force_on_i.z();
+  f_j.x() -= force_on_i.x();
+  f_j.y() -= force_on_i.y();
+  f_j.z() -= force_on_i.z();
+  return force_on_i;
+}
+
+void LubricationForce::begin_touching(const ForceContext& context, const ParticleSystem& particles,
+                                      std::size_t threads) {
+  prepare_coefficients(context, particles);
+  pairs_[1].resize(threads);
+  for (auto& list : pairs_[1]) list.value.clear();
+  keep_records_ = context.keep_records;
+}
+
+void LubricationForce::add_touching(const ParticleSystem& particles, const TouchingPairGeometry& pair, Vec3* force,
+                                    Vec3* torque, int thread) {
+  // A touching pair is at h_min: the resistances of its sizes there, as add_range takes them.
+  const double a_i = particles.radius[pair.i];
+  const double a_j = particles.radius[pair.j];
+  const std::uint8_t s_i = particles.species[pair.i];
+  const std::uint8_t s_j = particles.species[pair.j];
+  const std::size_t species_count = species_radius_.size();
+  const bool tabled = s_i < species_count && s_j < species_count && species_radius_[s_i] == a_i &&
+                      species_radius_[s_j] == a_j;
+  // Only the normal resistance (the touching part): S (+ X), -(S + X)(v_ij . n) n.
+  const double normal_resistance =
+      tabled ? at_gap_min_[s_i * species_count + s_j].normal()
+             : lubrication_resistance(parameters_.model, parameters_.viscosity, a_i, a_j,
+                                      parameters_.gap_min * (0.5 * (a_i + a_j)))
+                   .normal();
+  const Vec3& n = pair.normal;
+  const Vec3& v_ij = pair.relative_velocity;
+  const double approach = v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z();
+  // As add_pair_force's normal share: -(S + X) approach n (the `normal` model's X is 0).
+  const double magnitude = -normal_resistance * approach;
+  const Vec3 force_on_i(magnitude * n.x(), magnitude * n.y(), magnitude * n.z());
+  Vec3& f_i = force[pair.i];
+  Vec3& f_j = force[pair.j];
+  f_i += force_on_i;
+  f_j -= force_on_i;
+  (void)torque;
+  if (keep_records_) pairs_[1][static_cast<std::size_t>(thread)].value.push_back({pair.i, pair.j, pair.branch, force_on_i, true});
+}
+
 void LubricationForce::add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin,
                                  std::size_t end, Vec3* force, Vec3* torque,
                                  std::vector<LubricatedPair>& lubricated) const {
@@ -90,7 +167,17 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
     const double distance_sq = rx * rx + ry * ry + rz * rz;
     if (distance_sq >= reach * reach) continue;  // h >= h_max: cut to zero, no shift
     const bool is_touching = distance_sq < touching * touching;  // as ContactForce decides it
-    if (context.part != PairPart::all && is_touching != (context.part == PairPart::touching)) continue;
+    // The parts (multiple time steps): `touching` is the normal resistance of the touching pairs
+    // (the contacts' dashpot, on the substeps), `apart` everything else, the touching pairs'
+    // tangential and rotational resistances among it (the `normal` model has none).
+    PairShare share = PairShare::whole;
+    if (context.part == PairPart::touching) {
+      if (!is_touching) continue;
+      share = PairShare::normal;
+    } else if (context.part == PairPart::apart && is_touching) {
+      if (!full) continue;
+      share = PairShare::rest;
+    }
 
     const double distance = std::sqrt(distance_sq);
     const double inverse = 1.0 / distance;
@@ -118,35 +205,8 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
     } else {
       resistance = lubrication_resistance(parameters_.model, parameters_.viscosity, a_i, a_j, effective_gap);
     }
-    Vec3 force_on_i;
-    if (!full) {
-      const double normal = resistance.squeeze * approach;
-      force_on_i = Vec3(-normal * n.x(), -normal * n.y(), -normal * n.z());
-    } else {
-      force_on_i = -resistance.normal() * approach * n;
-      const Vec3& omega_i = particles.angular_velocity[pair.i];
-      const Vec3& omega_j = particles.angular_velocity[pair.j];
-      const Vec3 tangential_velocity = v_ij - approach * n;
-      force_on_i += -resistance.shear * tangential_velocity + resistance.pump_i * omega_i.cross(n) +
-                    resistance.pump_j * omega_j.cross(n);
-      // The torque on j is the torque on i with i <-> j: n -> -n and v_ij -> v_ji, so
-      // v_ji x (-n) = v_ij x n, and beta -> 1/beta turns Y^B_11 into Y^B_21 and Y^C_11 into
-      // Y^C_11 seen from j (Y^C_12 is symmetric).
-      const Vec3 slide = v_ij.cross(n);
-      const auto tangential = [&n](const Vec3& w) { return Vec3(w - w.dot(n) * n); };
-      torque[pair.i] +=
-          -resistance.pump_i * slide - tangential(resistance.rotation_i * omega_i + resistance.rotation_ij * omega_j);
-      torque[pair.j] +=
-          -resistance.pump_j * slide - tangential(resistance.rotation_j * omega_j + resistance.rotation_ij * omega_i);
-    }
-    Vec3& f_i = force[pair.i];
-    Vec3& f_j = force[pair.j];
-    f_i.x() += force_on_i.x();
-    f_i.y() += force_on_i.y();
-    f_i.z() += force_on_i.z();
-    f_j.x() -= force_on_i.x();
-    f_j.y() -= force_on_i.y();
-    f_j.z() -= force_on_i.z();
+    const Vec3 force_on_i =
+        add_pair_force(share, full, resistance, n, v_ij, approach, pair.i, pair.j, particles, force, torque);
 
     // "Touching" by the test ContactForce uses, so the records of the same pairs are annotated.
     lubricated.push_back({pair.i, pair.j, branch, force_on_i, is_touching});
@@ -196,10 +256,15 @@ void LubricationForce::annotate_contacts(std::vector<ContactRecord>& contacts) c
             [&](const LubricatedPair* p, const LubricatedPair* q) { return key_of(p) < key_of(q); });
   for (ContactRecord& record : contacts) {
     const auto key = std::make_tuple(record.i, record.j);
-    const auto found = std::lower_bound(touching.begin(), touching.end(), key,
-                                        [&](const LubricatedPair* pair, const auto& k) { return key_of(pair) < k; });
+    auto found = std::lower_bound(touching.begin(), touching.end(), key,
+                                  [&](const LubricatedPair* pair, const auto& k) { return key_of(pair) < k; });
     if (found == touching.end() || key_of(*found) != key) continue;
-    record.normal_lubrication = -(*found)->force_on_i.dot((*found)->branch.normalized());
+    // A pair evaluated in two parts (multiple time steps) has a record in each: their sum.
+    double normal = -(*found)->force_on_i.dot((*found)->branch.normalized());
+    for (++found; found != touching.end() && key_of(*found) == key; ++found) {
+      normal += -(*found)->force_on_i.dot((*found)->branch.normalized());
+    }
+    record.normal_lubrication = normal;
   }
 }
 

@@ -83,5 +83,6 @@ thicket_add_cli_cases(paper_figures_tests.py "paper_figures." CASES
 # (tests/cli/committed_results_tests.py): the tables are redrawn from the data alone and compared.
 thicket_add_cli_cases(committed_results_tests.py "committed_results." CASES
                       hard_sphere_study_tables_are_what_its_data_makes
+                      multiple_timestep_tables_are_what_their_data_makes
                       reproduction_tables_are_what_its_data_makes low_stokes_tables_are_what_their_data_makes
                       finite_size_tables_are_what_their_data_makes)

@@ -48,6 +48,17 @@ def hard_sphere_study_tables_are_what_its_data_makes(ctx):
     same_files(results, redrawn, ["hard-sphere.md", "hard-sphere.json"])
 
 
+def multiple_timestep_tables_are_what_their_data_makes(ctx):
+    results = os.path.join(ctx.source, "bench", "accuracy", "results", "multiple-timestep")
+    for mode in ("fixed", "rule"):
+        check(os.path.isfile(os.path.join(results, mode, "index.yaml")), f"no committed {mode} data")
+        redrawn = os.path.join(ctx.workdir, "multiple-timestep", mode)
+        result = subprocess.run(["/usr/bin/python3", os.path.join(ctx.source, "bench", "accuracy", "multiple_timestep.py"),
+                                 mode, "--compare-only", "--output", redrawn], capture_output=True, text=True, timeout=120)
+        check(result.returncode == 0, result.stdout + result.stderr)
+        same_files(os.path.join(results, mode), redrawn, ["comparison.md"])
+
+
 def reproduction_tables_are_what_its_data_makes(ctx):
     """docs/reproduction/hard-sphere/ (the reduced reproduction in the hard-sphere limit) from
     docs/reproduction/data/paper-small/ (its points' summaries and P(theta) means), with the fits

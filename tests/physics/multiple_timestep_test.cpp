@@ -13,6 +13,7 @@
 #include "thicket/framework/hdf5_output.hpp"
 #include "thicket/framework/state_reader.hpp"
 #include "thicket/physics/dem_module.hpp"
+#include "thicket/physics/contact_force.hpp"
 #include "thicket/physics/lubrication_force.hpp"
 #include "thicket/physics/stokes_drag.hpp"
 
@@ -220,9 +221,10 @@ TEST(MultipleTimestep, ACheckpointCarriesTheOuterForces) {
 }
 
 TEST(MultipleTimestep, TheLubricationsTouchingPairsAndTheOthersAddUpToTheWhole) {
-  // With `touching_pairs: inner` the lubrication is evaluated in two parts, on different steps;
-  // at one state the two parts' forces, torques and stress are the whole evaluation's (to the
-  // rounding of adding the pairs in two groups), and a part leaves the other's records alone.
+  // With `touching_pairs: inner` the lubrication is evaluated in two parts, on different steps:
+  // the touching pairs' normal resistance, and the rest. At one state the two parts' forces,
+  // torques and stress are the whole evaluation's (to the rounding of adding them in two
+  // groups), and a part leaves the other's records alone.
   testing::ShearedState state = testing::sheared_state(7, 0.35);
   ParticleSystem& particles = state.particles;
   for (double& a : particles.radius) a *= 1.1;  // phi 0.47: overlapping pairs as well as gaps
@@ -244,9 +246,10 @@ TEST(MultipleTimestep, TheLubricationsTouchingPairsAndTheOthersAddUpToTheWhole) 
   const auto [touching_force, touching_torque] = evaluate(split, PairPart::touching);
   const auto [apart_force, apart_torque] = evaluate(split, PairPart::apart);
   std::size_t touching = 0;
-  for (const LubricatedPair& pair : split.pairs()) touching += pair.touching ? 1 : 0;
+  for (const LubricatedPair& pair : whole.pairs()) touching += pair.touching ? 1 : 0;
   ASSERT_GT(touching, 10u) << "the state should have touching pairs";
-  ASSERT_EQ(split.pairs().size(), whole.pairs().size());
+  // A touching pair has a record in each part: its normal resistance's, and the rest's.
+  ASSERT_EQ(split.pairs().size(), whole.pairs().size() + touching);
   double largest = 0.0;
   for (std::size_t k = 0; k < particles.size(); ++k) largest = std::max(largest, force[k].norm());
   for (std::size_t k = 0; k < particles.size(); ++k) {
@@ -258,6 +261,61 @@ TEST(MultipleTimestep, TheLubricationsTouchingPairsAndTheOthersAddUpToTheWhole) 
   whole.add_stress(context, particles, whole_stress);
   split.add_stress(context, particles, split_stress);
   EXPECT_LT((whole_stress.lubrication - split_stress.lubrication).norm(), 1e-13 * whole_stress.lubrication.norm());
+}
+
+TEST(MultipleTimestep, TheTouchingPairsRidingTheContactLoopAreTheTouchingPartsOwnEvaluation) {
+  // On the substeps the lubrication's touching pairs are added inside the contact term's loop
+  // (TouchingPairRider): each pair's force is bitwise the touching part's own evaluation (the
+  // same geometry, the same resistances at h_min), and the totals agree to the rounding of
+  // adding them in another order.
+  testing::ShearedState state = testing::sheared_state(8, 0.35);
+  ParticleSystem& particles = state.particles;
+  for (double& a : particles.radius) a *= 1.1;
+  const LeesEdwardsBox box(state.box_size, 1.0);
+  NeighbourList list(0.05 * 0.77, 0.15, 1);
+  list.build(particles.position, particles.radius, box);
+  const LubricationParameters parameters{LubricationModel::full, 1.0, 1e-2, 0.05};
+  ContactParameters contact_parameters;
+  contact_parameters.stiffness = 1e4;
+  contact_parameters.friction = 0.5;
+  ForceContext context{box, list.pairs(), 1e-4};
+  context.frame = list.frame(box);
+
+  ContactForce contact_alone(contact_parameters);
+  LubricationForce lubrication_alone(parameters, 0.77);
+  particles.clear_forces();
+  contact_alone.add_forces(context, particles);
+  context.part = PairPart::touching;
+  lubrication_alone.add_forces(context, particles);
+  const std::vector<Vec3> force = particles.force;
+  const std::vector<Vec3> torque = particles.torque;
+
+  ContactForce contact_carrying(contact_parameters);
+  LubricationForce lubrication_riding(parameters, 0.77);
+  TouchingPairRider* rider = lubrication_riding.touching_rider();
+  ASSERT_NE(rider, nullptr);
+  ASSERT_TRUE(contact_carrying.carries_riders());
+  particles.clear_forces();
+  context.part = PairPart::all;
+  context.riders = std::span<TouchingPairRider* const>(&rider, 1);
+  contact_carrying.add_forces(context, particles);
+
+  const std::vector<LubricatedPair> alone = lubrication_alone.pairs();
+  const std::vector<LubricatedPair> riding = lubrication_riding.pairs();
+  ASSERT_GT(alone.size(), 10u);
+  ASSERT_EQ(alone.size(), riding.size());
+  for (std::size_t k = 0; k < alone.size(); ++k) {
+    EXPECT_EQ(alone[k].i, riding[k].i);
+    EXPECT_EQ(alone[k].j, riding[k].j);
+    EXPECT_EQ(alone[k].force_on_i, riding[k].force_on_i) << k;
+    EXPECT_TRUE(riding[k].touching);
+  }
+  double largest = 0.0;
+  for (const Vec3& f : force) largest = std::max(largest, f.norm());
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    EXPECT_LT((particles.force[k] - force[k]).norm(), 1e-13 * largest) << k;
+    EXPECT_LT((particles.torque[k] - torque[k]).norm(), 1e-13 * largest) << k;
+  }
 }
 
 using MultipleTimestepScene = SceneFixture;

@@ -103,6 +103,8 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
   bool restore_tangential_springs(std::span<const TangentialSpring> springs) override;
   // k_n, the dashpot and the springs' stiffness as the step rule needs them.
   void describe_timescales(TimescaleInputs& inputs) const override;
+  // Its pair loop calls ForceContext::riders for every touching pair.
+  [[nodiscard]] bool carries_riders() const override { return true; }
 
   [[nodiscard]] double stiffness() const override { return parameters_.stiffness; }
   void set_stiffness(double stiffness) override;
@@ -121,7 +123,8 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
   // The contacts of pairs [begin, end), adding forces and torques into `force` and `torque`
   // (one thread's share).
   void add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin, std::size_t end,
-                 Vec3* force, Vec3* torque, std::vector<TouchingPair>& touching, std::optional<std::size_t>& deepest);
+                 Vec3* force, Vec3* torque, std::vector<TouchingPair>& touching, std::optional<std::size_t>& deepest,
+                 int thread);
   // Steps (1)-(4) of the tangential spring of the contact in slot `slot` (pair i, j), adding
   // its torques; returns the tangential force on i and sets the contact's state.
   Vec3 apply_friction(const ForceContext& context, const ParticleSystem& particles, std::size_t slot,

@@ -129,9 +129,11 @@ class DemModule final : public PhysicsModule {
   struct TermCall {
     ForceTerm* term = nullptr;
     PairPart part = PairPart::all;
+    bool with_riders = false;  // hands the term riders_ (ForceContext::riders)
   };
   // The forces of `calls` into the particles' arrays (cleared first), evaluated with step `dt`.
-  void evaluate_forces(std::span<const TermCall> calls, double dt, bool advance_history = true);
+  void evaluate_forces(std::span<const TermCall> calls, double dt, bool advance_history = true,
+                       bool keep_records = true);
   // Every term's forces: with multiple time steps the outer terms' into outer_force_.
   void evaluate_all_forces(bool advance_history);
   void evaluate_outer_forces(bool advance_history = true);
@@ -153,6 +155,9 @@ class DemModule final : public PhysicsModule {
   // without, every term is an inner one.
   std::vector<TermCall> inner_terms_;
   std::vector<TermCall> outer_terms_;
+  // Split terms whose touching pairs ride along the inner contact term's loop.
+  std::vector<TouchingPairRider*> riders_;
+  std::vector<std::string> rider_names_;
   std::optional<NeighbourList> neighbours_;
   PairForceBuffers buffers_;
   std::optional<double> fluid_viscosity_;

@@ -20,14 +20,17 @@ namespace thicket::physics {
 
 class PairForceBuffers;
 
-// Which of its pairs a pair term evaluates. Multiple time steps can put the touching pairs of a
-// term (the lubrication acting in overlap: the contacts' dashpot) on the inner step with the
-// contacts, and its other pairs on the outer step (ForceTerm::splits_at_contact).
+// Which part of its pair forces a pair term evaluates. Multiple time steps can put the stiff
+// part of a term's touching pairs (the lubrication's normal resistance in overlap: the
+// contacts' dashpot) on the inner step with the contacts, and the rest on the outer step
+// (ForceTerm::splits_at_contact).
 enum class PairPart {
   all,
-  touching,  // |r| < a_i + a_j, decided as ContactForce decides it
-  apart,     // the others
+  touching,  // the stiff part of the touching pairs (|r| < a_i + a_j, as ContactForce decides it)
+  apart,     // the rest: the pairs apart, and the touching pairs' other parts
 };
+
+class TouchingPairRider;
 
 // What a force term sees when it evaluates: the box (offset at the current time) and, when
 // any pair term is present, the neighbour pairs (empty otherwise).
@@ -50,6 +53,12 @@ struct ForceContext {
   PairForceBuffers* buffers = nullptr;
   // Anything but `all` only for a term that splits_at_contact().
   PairPart part = PairPart::all;
+  // For the term that owns contacts (carries_riders): terms that add their share to each
+  // touching pair it finds, in its own loop (they are then not evaluated on their own).
+  std::span<TouchingPairRider* const> riders;
+  // False on the substeps before a step's last: a rider need not keep its pairs' records (the
+  // stress and the snapshots describe the state at the end of the step).
+  bool keep_records = true;
 
   [[nodiscard]] PairFrame pair_frame() const { return frame ? *frame : PairFrame::wrapped(box); }
 };
@@ -134,6 +143,10 @@ class ForceTerm {
     (void)springs;
     return false;
   }
+  // The contact term: true if its pair loop calls ForceContext::riders for its touching pairs.
+  [[nodiscard]] virtual bool carries_riders() const { return false; }
+  // A term that can add its touching pairs' share inside the contact term's loop; null if not.
+  [[nodiscard]] virtual TouchingPairRider* touching_rider() { return nullptr; }
   // True if add_forces honours ForceContext::part, keeping the last evaluation of each part
   // (touching, apart) for the stress and the records; a term that does not is evaluated whole.
   [[nodiscard]] virtual bool splits_at_contact() const { return false; }
@@ -142,6 +155,31 @@ class ForceTerm {
     (void)guard;
     (void)particles;
   }
+};
+
+// One touching pair as the contact term's loop sees it.
+struct TouchingPairGeometry {
+  std::uint32_t i = 0;
+  std::uint32_t j = 0;
+  Vec3 branch = Vec3::Zero();             // r_ij through the pair's image
+  Vec3 normal = Vec3::Zero();             // n = r_ij/|r_ij|
+  Vec3 relative_velocity = Vec3::Zero();  // v_ij = v_i - v_j(image)
+};
+
+// A term's share of the touching pairs, added in the contact term's pair loop: with multiple
+// time steps, the lubrication acting in overlap rides along the contacts' substeps instead of
+// passing over every pair again (docs/physics.md, "Multiple time steps").
+class TouchingPairRider {
+ public:
+  virtual ~TouchingPairRider() = default;
+  TouchingPairRider() = default;
+  TouchingPairRider(const TouchingPairRider&) = delete;
+  TouchingPairRider& operator=(const TouchingPairRider&) = delete;
+  // Before the loop: `threads` per-thread shares (the touching part's records start anew).
+  virtual void begin_touching(const ForceContext& context, const ParticleSystem& particles, std::size_t threads) = 0;
+  // One touching pair, into the loop's force and torque arrays of `thread`.
+  virtual void add_touching(const ParticleSystem& particles, const TouchingPairGeometry& pair, Vec3* force,
+                            Vec3* torque, int thread) = 0;
 };
 
 }  // namespace thicket::physics

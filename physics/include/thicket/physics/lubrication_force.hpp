@@ -37,7 +37,7 @@ struct LubricatedPair {
 //           T^L_i = -Y^B_11 (v_ij x n) - (I - nn).(Y^C_11 omega_i + Y^C_12 omega_j),
 //           T^L_j the same with i and j swapped (n -> -n, beta -> 1/beta).
 // F^L_j = -F^L_i exactly (the pair force is computed once); the torques are not opposite.
-class LubricationForce final : public ForceTerm {
+class LubricationForce final : public ForceTerm, public TouchingPairRider {
  public:
   // `largest_radius`: a_max of the scene, so that pair_reach() = gap_max a_max covers every pair.
   LubricationForce(const LubricationParameters& parameters, double largest_radius);
@@ -51,8 +51,13 @@ class LubricationForce final : public ForceTerm {
                                                     parameters_.model == LubricationModel::full};
   }
   void add_forces(const ForceContext& context, ParticleSystem& particles) override;
-  // The touching pairs and the others can be evaluated apart (multiple time steps).
+  // The touching pairs and the others can be evaluated apart (multiple time steps), the
+  // touching ones also inside the contact term's loop.
   [[nodiscard]] bool splits_at_contact() const override { return true; }
+  [[nodiscard]] TouchingPairRider* touching_rider() override { return this; }
+  void begin_touching(const ForceContext& context, const ParticleSystem& particles, std::size_t threads) override;
+  void add_touching(const ParticleSystem& particles, const TouchingPairGeometry& pair, Vec3* force, Vec3* torque,
+                    int thread) override;
   // No memory between steps (the pairs of an evaluation are found anew at the next).
   [[nodiscard]] bool resumable() const override { return true; }
   // sigma^L = (1/V) sum_pairs sym(r_ij (x) F^L_i), the convention of ContactForce::add_stress.
@@ -71,6 +76,11 @@ class LubricationForce final : public ForceTerm {
   // Pairs [begin, end): one thread's share, adding into `force` and `torque`.
   void add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin, std::size_t end,
                  Vec3* force, Vec3* torque, std::vector<LubricatedPair>& lubricated) const;
+  // Of a pair's force: all of it, its normal resistance's part (-(S + X)(v_ij . n) n), or the rest.
+  enum class PairShare { whole, normal, rest };
+  static Vec3 add_pair_force(PairShare share, bool full, const LubricationResistance& resistance, const Vec3& n,
+                             const Vec3& v_ij, double approach, std::uint32_t i, std::uint32_t j,
+                             const ParticleSystem& particles, Vec3* force, Vec3* torque);
   // Every pair of the last evaluation of each part, in pair order within a part.
   template <class Visit>
   void for_each_pair(Visit&& visit) const {
@@ -92,6 +102,7 @@ class LubricationForce final : public ForceTerm {
   // closer than h_min is (the same for all of them: the contacts' dashpot).
   std::vector<LubricationResistance> at_gap_min_;
   std::int64_t coefficients_generation_ = -1;
+  bool keep_records_ = true;  // of the touching pairs riding the contact loop
 
   LubricationParameters parameters_;
   double reach_;
