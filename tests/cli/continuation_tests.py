@@ -177,6 +177,26 @@ def a_resumed_run_with_the_stiffness_rule_is_bitwise(ctx):
     check(not found, "the resumed run differs:\n" + "\n".join(found[:20]))
 
 
+def a_resumed_multiple_timestep_run_is_bitwise(ctx):
+    """integrator.multiple_timestep keeps the outer terms' forces between steps (in the checkpoint)
+    and its substeps follow the stiffness rule: a run stopped while the rule adjusts resumes bitwise."""
+    text = FULL_SCENE.format(stiffness=RULE, threads=1, strain=0.6).replace(
+        "integrator: {timestep: auto, threads: 1}",
+        "integrator: {timestep: auto, threads: 1, multiple_timestep: {inner: contact, inner_timestep: 3.0e-6}}")
+    check("multiple_timestep" in text, "the scene did not take the multiple time steps")
+    text = "\n".join(re.sub(r"(, after: \{strain: 0\.1\})?\}$", ", after: {strain: 0.3}}", line)
+                     if line.startswith("  - {type:") else line for line in text.splitlines()) + "\n"
+    scene = ctx.scene("respa.yaml", text)
+    ctx.run("run", scene, "-o", ctx.path("reference.h5"), "--quiet", "--summary", ctx.path("reference.yaml"))
+    with open(ctx.path("reference.yaml")) as f:
+        substeps = yaml.safe_load(f)["physics"]["substeps"]
+    check(substeps >= 2, f"{substeps} substep(s): the test would not exercise them")
+    stopped_and_resumed(ctx, scene, "stopped", signal.SIGINT)
+    found = differences(ctx.path("reference.h5"), ctx.path("stopped.h5"))
+    found += summary_differences(ctx.path("reference.yaml"), ctx.path("stopped.yaml"))
+    check(not found, "the resumed run differs:\n" + "\n".join(found[:20]))
+
+
 def each_stop_signal_ends_the_run_as_interrupted(ctx):
     """SIGINT, SIGTERM and SIGHUP: the run finishes its chunk, writes its observers' averages and
     its summary, says `interrupted` with the step and strain, and exits 128 + the signal."""
