@@ -271,7 +271,7 @@ void DemModule::step() {
     evaluate_forces(inner_terms_, dt);
     integrator_.kick(particles_);
   } else {
-    // r-RESPA (Tuckerman, Berne & Martyna 1992, Eq. 2.13's impulse form): half a kick of the
+    // r-RESPA (the impulse form of Tuckerman, Berne & Martyna 1992): half a kick of the
     // outer terms' forces, the inner terms' velocity-Verlet substeps, the outer terms' forces
     // at the new positions (with the velocities after the last substep, as the single step
     // has the half-step ones), and their second half kick.
