@@ -111,10 +111,16 @@ def compare(mode, index):
     if mode == "fixed":
         lines.append("The same fixed k_n in both runs (the one the stiffness rule held in the committed single-step run).")
         pairs = []
-        singles = {(p["mu"], p["phi"], p["stiffness"]): p for p in points if variant(p) == "single"}
+
+        def same(p):  # the single step's twin: the same scene but for the split, and the same seed
+            return (p["mu"], p["phi"], p["stiffness"], int(p["summary"]["run"]["seed"]))
+
+        singles = {same(p): p for p in points if variant(p) == "single"}
         for p in points:
-            if variant(p) != "single" and (p["mu"], p["phi"], p["stiffness"]) in singles:
-                pairs.append(((p["mu"], p["phi"]), singles[(p["mu"], p["phi"], p["stiffness"])], p, variant(p)))
+            if variant(p) != "single" and same(p) in singles:
+                seed = int(p["summary"]["run"]["seed"])
+                label = variant(p) + (f" (seed {seed})" if seed != 1 else "")
+                pairs.append(((p["mu"], p["phi"]), singles[same(p)], p, label))
     else:
         lines.append("Stiffness auto in both runs: each run's rule holds its own k_n (within 25% of its target overlap);")
         lines.append("single: the committed run, docs/reproduction/data/paper-small.")

@@ -15,3 +15,7 @@ grid:
      integrator.multiple_timestep.touching_pairs: [inner, outer]}
   - {forces.contact.friction: [0.5], volume_fraction: [0.58], forces.contact.stiffness: [4.4e7],
      integrator.multiple_timestep.touching_pairs: [inner, outer]}
+  # Appended: a second seed at mu = 0.5, where the default's <theta^2> was 3.1 sigma low with seed 1.
+  - {seed: [2], forces.contact.friction: [0.5], volume_fraction: [0.58], forces.contact.stiffness: [4.4e7]}
+  - {seed: [2], forces.contact.friction: [0.5], volume_fraction: [0.58], forces.contact.stiffness: [4.4e7],
+     integrator.multiple_timestep.touching_pairs: [inner]}

@@ -79,3 +79,22 @@ points:
     integrator.multiple_timestep.touching_pairs: outer
   summary: point-0008.summary.yaml
   data: point-0008.json
+- name: point-0009
+  status: complete
+  set:
+    seed: 2
+    forces.contact.friction: 0.5
+    volume_fraction: 0.58
+    forces.contact.stiffness: 4.4e7
+  summary: point-0009.summary.yaml
+  data: point-0009.json
+- name: point-0010
+  status: complete
+  set:
+    seed: 2
+    forces.contact.friction: 0.5
+    volume_fraction: 0.58
+    forces.contact.stiffness: 4.4e7
+    integrator.multiple_timestep.touching_pairs: inner
+  summary: point-0010.summary.yaml
+  data: point-0010.json
