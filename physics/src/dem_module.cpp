@@ -264,7 +264,6 @@ void DemModule::settle_positions(double time) {
 
 void DemModule::step() {
   const double dt = integrator_.timestep();
-  const double step_start = time_base_ + static_cast<double>(clock_.step - step_base_) * dt;
   if (!substep_integrator_) {
     kick_and_drift(integrator_);
     settle_positions(time_base_ + static_cast<double>(clock_.step + 1 - step_base_) * dt);
@@ -276,6 +275,7 @@ void DemModule::step() {
     // at the new positions (with the velocities after the last substep, as the single step
     // has the half-step ones), and their second half kick.
     integrator_.kick(particles_, outer_force_, outer_torque_);
+    const double step_start = time_base_ + static_cast<double>(clock_.step - step_base_) * dt;
     const VelocityVerlet& substep = *substep_integrator_;
     for (std::int64_t k = 1; k <= substeps_; ++k) {
       kick_and_drift(substep);

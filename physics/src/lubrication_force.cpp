@@ -107,6 +107,15 @@ void LubricationForce::begin_touching(const ForceContext& context, const Particl
   keep_records_ = context.keep_records;
 }
 
+namespace {
+// Whether the pair's gap-free coefficients are the table's: its radii are those of its species
+// (always, for spheres made from the scene's diameters).
+bool tabled_pair(const double* species_radius, std::size_t species_count, std::uint8_t s_i, std::uint8_t s_j,
+                 double a_i, double a_j) {
+  return s_i < species_count && s_j < species_count && species_radius[s_i] == a_i && species_radius[s_j] == a_j;
+}
+}  // namespace
+
 void LubricationForce::add_touching(const ParticleSystem& particles, const TouchingPairGeometry& pair, Vec3* force,
                                     Vec3* torque, int thread) {
   // A touching pair is at h_min: the resistances of its sizes there, as add_range takes them.
@@ -115,8 +124,7 @@ void LubricationForce::add_touching(const ParticleSystem& particles, const Touch
   const std::uint8_t s_i = particles.species[pair.i];
   const std::uint8_t s_j = particles.species[pair.j];
   const std::size_t species_count = species_radius_.size();
-  const bool tabled = s_i < species_count && s_j < species_count && species_radius_[s_i] == a_i &&
-                      species_radius_[s_j] == a_j;
+  const bool tabled = tabled_pair(species_radius_.data(), species_count, s_i, s_j, a_i, a_j);
   // Only the normal resistance (the touching part): S (+ X), -(S + X)(v_ij . n) n.
   const double normal_resistance =
       tabled ? at_gap_min_[s_i * species_count + s_j].normal()
@@ -126,13 +134,12 @@ void LubricationForce::add_touching(const ParticleSystem& particles, const Touch
   const Vec3& n = pair.normal;
   const Vec3& v_ij = pair.relative_velocity;
   const double approach = v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z();
-  // As add_pair_force's normal share: -(S + X) approach n (the `normal` model's X is 0).
+  // add_pair_force's normal share, written out: the call (not inlined) cost this loop 50% more
+  // instructions (callgrind, docs/benchmarks.md); the bits are the same (tested).
   const double magnitude = -normal_resistance * approach;
   const Vec3 force_on_i(magnitude * n.x(), magnitude * n.y(), magnitude * n.z());
-  Vec3& f_i = force[pair.i];
-  Vec3& f_j = force[pair.j];
-  f_i += force_on_i;
-  f_j -= force_on_i;
+  force[pair.i] += force_on_i;
+  force[pair.j] -= force_on_i;
   (void)torque;
   if (keep_records_) pairs_[1][static_cast<std::size_t>(thread)].value.push_back({pair.i, pair.j, pair.branch, force_on_i, true});
 }
@@ -193,8 +200,7 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
     // for spheres made from the scene's diameters), else computed here: the same numbers.
     const std::uint8_t s_i = species[pair.i];
     const std::uint8_t s_j = species[pair.j];
-    const bool tabled = s_i < species_count && s_j < species_count && species_radius[s_i] == a_i &&
-                        species_radius[s_j] == a_j;
+    const bool tabled = tabled_pair(species_radius, species_count, s_i, s_j, a_i, a_j);
     const std::size_t entry = s_i * species_count + s_j;
     // At h_min (touching pairs among them) the resistances are the table's, as computed there.
     LubricationResistance resistance;
