@@ -6,9 +6,12 @@
 Long sweeps are not rerun in CI; what they measured is committed as data (each point's summary
 and P(theta) means, and the index), beside the tables and figures drawn from it. These cases
 redraw the tables from the data alone, with the repository's own scripts, and compare them with
-the committed ones byte for byte: a table edited by hand, or data changed without the tables
-(or the scripts' analysis changed without redrawing), fails here.
+the committed ones byte for byte (a JSON file's numbers to a relative 1e-4: same_files): a table
+edited by hand, or data changed without the tables (or the scripts' analysis changed without
+redrawing), fails here.
 """
+import json
+import math
 import os
 import subprocess
 
@@ -27,15 +30,50 @@ def check(condition, message):
         raise AssertionError(message)
 
 
+# The hard-sphere study's P(theta) and extrapolation fits are scipy's (curve_fit,
+# least_squares), which stop at a relative tolerance of 1e-8 (ftol, xtol): their last digits
+# follow the machine's BLAS and vector paths. A new machine (AMD EPYC family 26) gave relative
+# differences of 1e-9 on the P(theta) fits and up to 1.6e-6 on the power-law extrapolation
+# (its exponent is weakly determined). A JSON file's numbers are compared to 1e-4 relative, 60
+# times that spread and below any digit the tables print (4 significant at most); its keys,
+# strings and structure, and the tables, byte for byte.
+FIT_RELATIVE_TOLERANCE = 1e-4
+
+
+def same_json(a, b, where="$"):
+    """None when a and b are the same structure with numbers equal to FIT_RELATIVE_TOLERANCE,
+    else the path of the first difference."""
+    if isinstance(a, bool) or isinstance(b, bool) or not isinstance(a, (int, float)) or not isinstance(b, (int, float)):
+        if type(a) is not type(b):
+            return where
+        if isinstance(a, dict):
+            if list(a) != list(b):
+                return where
+            return next((d for k in a if (d := same_json(a[k], b[k], f"{where}.{k}"))), None)
+        if isinstance(a, list):
+            if len(a) != len(b):
+                return where
+            return next((d for k, (x, y) in enumerate(zip(a, b)) if (d := same_json(x, y, f"{where}[{k}]"))), None)
+        return None if a == b else where
+    both_nan = math.isnan(a) and math.isnan(b)  # a fit that could not be made, in both
+    return None if both_nan or math.isclose(a, b, rel_tol=FIT_RELATIVE_TOLERANCE, abs_tol=0.0) else where
+
+
 def same_files(committed_dir, redrawn_dir, names):
     for name in names:
         committed = os.path.join(committed_dir, name)
+        redrawn = os.path.join(redrawn_dir, name)
         check(os.path.isfile(committed), f"{committed} is not committed")
         with open(committed) as f:
             a = f.read()
-        with open(os.path.join(redrawn_dir, name)) as f:
+        with open(redrawn) as f:
             b = f.read()
-        check(a == b, f"{committed} is not what its committed data makes (redrawn: {os.path.join(redrawn_dir, name)})")
+        if name.endswith(".json"):
+            difference = same_json(json.loads(a), json.loads(b))
+            check(difference is None, f"{committed} is not what its committed data makes at {difference} "
+                                      f"(relative tolerance {FIT_RELATIVE_TOLERANCE}; redrawn: {redrawn})")
+        else:
+            check(a == b, f"{committed} is not what its committed data makes (redrawn: {redrawn})")
 
 
 def hard_sphere_study_tables_are_what_its_data_makes(ctx):
