@@ -17,32 +17,32 @@ void BlowUpGuard::fail(const std::string& what) const {
 }
 
 double largest_step_fraction(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt, int threads) {
-  // No branch per particle: a NaN or infinite value turns `poison` into a NaN (0 * inf is NaN).
   const double gdot = flow.shear_rate;
   const double dt_sq = dt * dt;
   double largest_fraction_sq = 0.0;
+  // A NaN measure is lost by the maximum and kept by the sum (0 * NaN is NaN).
   double poison = 0.0;
   const std::size_t n = particles.size();
 #pragma omp parallel for num_threads(threads) schedule(static) reduction(max : largest_fraction_sq) \
     reduction(+ : poison) if (n >= min_particles_per_parallel_loop)
   for (std::size_t k = 0; k < n; ++k) {
-    const Vec3& x = particles.position[k];
-    const Vec3& v = particles.velocity[k];
-    const Vec3& w = particles.angular_velocity[k];
-    const double cx = v.x() - gdot * x.y();
-    const double step_sq = (cx * cx + v.y() * v.y() + v.z() * v.z()) * dt_sq;
-    const double d = 2.0 * particles.radius[k];
-    poison += (x.x() + x.y() + x.z() + v.x() + v.y() + v.z() + w.x() + w.y() + w.z()) * 0.0;
-    largest_fraction_sq = std::max(largest_fraction_sq, step_sq / (d * d));
+    const double measure = step_fraction_sq_or_nan(particles.position[k], particles.velocity[k],
+                                                   particles.angular_velocity[k], particles.radius[k], gdot, dt_sq);
+    largest_fraction_sq = std::max(largest_fraction_sq, measure);
+    poison += measure * 0.0;
   }
-  return std::sqrt(largest_fraction_sq) + poison;
+  return std::sqrt(largest_fraction_sq + poison);
 }
 
 double BlowUpGuard::check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
                                     int threads) const {
+  return check_particles(particles, flow, dt, largest_step_fraction(particles, flow, dt, threads));
+}
+
+double BlowUpGuard::check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
+                                    double largest) const {
   // The cheap pass first; only a state beyond the bound (or not finite) is searched again
   // below for the particle to name.
-  const double largest = largest_step_fraction(particles, flow, dt, threads);
   if (largest <= bounds_.max_step_fraction) return largest;
   const double max_fraction_sq = bounds_.max_step_fraction * bounds_.max_step_fraction;
   for (std::size_t k = 0; k < particles.size(); ++k) {

@@ -212,8 +212,13 @@ void DemModule::evaluate_all_forces(bool advance_history) {
 }
 
 double DemModule::check_state() const {
+  return check_state(largest_step_fraction(particles_, box_.flow(), integrator_.timestep(), options_.threads));
+}
+
+double DemModule::check_state(double largest_fraction) const {
   const BlowUpGuard guard(options_.bounds, clock_);
-  const double step_fraction = guard.check_particles(particles_, box_.flow(), integrator_.timestep(), options_.threads);
+  const double step_fraction =
+      guard.check_particles(particles_, box_.flow(), integrator_.timestep(), largest_fraction);
   for (const auto& term : terms_) term->check_bounds(guard, particles_);
   return step_fraction;
 }
@@ -253,6 +258,22 @@ void DemModule::kick_and_drift(const VelocityVerlet& integrator) {
   }
 }
 
+double DemModule::last_kick(std::span<const Vec3> forces, std::span<const Vec3> torques) {
+  // The step's last kick and the blow-up guard's measure of the motion (largest_step_fraction)
+  // in one pass over the particles instead of two: the same kick, the same measure of the
+  // same values, bitwise.
+  const Vec3* position = particles_.position.data();
+  const Vec3* velocity = particles_.velocity.data();
+  const Vec3* angular_velocity = particles_.angular_velocity.data();
+  const double* radius = particles_.radius.data();
+  const double gdot = box_.flow().shear_rate;
+  const double dt = integrator_.timestep();
+  const double dt_sq = dt * dt;
+  return std::sqrt(integrator_.kick_and_measure(particles_, forces, torques, [=](std::size_t k) {
+    return step_fraction_sq_or_nan(position[k], velocity[k], angular_velocity[k], radius[k], gdot, dt_sq);
+  }));
+}
+
 void DemModule::settle_positions(double time) {
   if (options_.compression) compress_to(box_.shear_rate() * time);
   if (neighbours_) {
@@ -264,11 +285,12 @@ void DemModule::settle_positions(double time) {
 
 void DemModule::step() {
   const double dt = integrator_.timestep();
+  double largest_fraction = 0.0;
   if (!substep_integrator_) {
     kick_and_drift(integrator_);
     settle_positions(time_base_ + static_cast<double>(clock_.step + 1 - step_base_) * dt);
     evaluate_forces(inner_terms_, dt);
-    integrator_.kick(particles_);
+    largest_fraction = last_kick(particles_.force, particles_.torque);
   } else {
     // r-RESPA (the impulse form of Tuckerman, Berne & Martyna 1992): half a kick of the
     // outer terms' forces, the inner terms' velocity-Verlet substeps, the outer terms' forces
@@ -284,14 +306,14 @@ void DemModule::step() {
       substep.kick(particles_);
     }
     evaluate_outer_forces();
-    integrator_.kick(particles_, outer_force_, outer_torque_);
+    largest_fraction = last_kick(outer_force_, outer_torque_);
   }
 
   ++clock_.step;
   // From the step count, not summed, so the clock does not drift over millions of steps.
   clock_.time = time_base_ + static_cast<double>(clock_.step - step_base_) * integrator_.timestep();
   clock_.strain = box_.shear_rate() * clock_.time;
-  last_step_fraction_ = check_state();
+  last_step_fraction_ = check_state(largest_fraction);
 }
 
 bool DemModule::update_stiffness() {

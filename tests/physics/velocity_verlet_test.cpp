@@ -1,14 +1,18 @@
-// The step's first kick and drift in one pass over the particles (VelocityVerlet::kick_and_drift)
-// against the separate passes it replaces, bitwise, at one and two threads.
+// The step's first kick and drift in one pass over the particles (VelocityVerlet::kick_and_drift),
+// and its last kick with the blow-up guard's measure (kick_and_measure), against the separate
+// passes they replace, bitwise, at one and two threads.
 #include "thicket/physics/velocity_verlet.hpp"
 
+#include <cmath>
 #include <cstddef>
+#include <limits>
 #include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "test_systems.hpp"
+#include "thicket/physics/blow_up_guard.hpp"
 #include "thicket/physics/neighbour_list.hpp"
 
 namespace thicket::physics {
@@ -63,6 +67,38 @@ TEST(VelocityVerlet, OnePassKickAndDriftIsBitwiseTheSeparatePasses) {
     EXPECT_EQ(list_fused.largest_displacement(), list_separate.largest_displacement()) << threads << " threads";
     EXPECT_GT(list_fused.largest_displacement(), 0.0);
     EXPECT_EQ(box_fused.travelled_shift(), box_separate.travelled_shift());
+  }
+}
+
+TEST(VelocityVerlet, LastKickWithTheGuardsMeasureIsBitwiseTheSeparatePasses) {
+  for (const int threads : {1, 2}) {
+    const double dt = 3.7e-3;
+    const SimpleShearFlow flow{1.3};
+    const VelocityVerlet integrator(dt, threads);
+    ParticleSystem separate = random_particles(3000);
+    ParticleSystem fused = separate;
+
+    integrator.kick(separate);
+    const double expected = largest_step_fraction(separate, flow, dt, threads);
+
+    const Vec3* position = fused.position.data();
+    const Vec3* velocity = fused.velocity.data();
+    const Vec3* angular_velocity = fused.angular_velocity.data();
+    const double* radius = fused.radius.data();
+    const auto measure = [=](std::size_t k) {
+      return step_fraction_sq_or_nan(position[k], velocity[k], angular_velocity[k], radius[k], flow.shear_rate, dt * dt);
+    };
+    const double measured = std::sqrt(integrator.kick_and_measure(fused, fused.force, fused.torque, measure));
+
+    EXPECT_EQ(fused.velocity, separate.velocity) << threads << " threads";
+    EXPECT_EQ(fused.angular_velocity, separate.angular_velocity) << threads << " threads";
+    EXPECT_EQ(measured, expected) << threads << " threads";
+    EXPECT_GT(measured, 0.0);
+
+    // One non-finite angular velocity anywhere makes the measure NaN (the guard's cue to search).
+    fused.angular_velocity[1234].y() = std::numeric_limits<double>::infinity();
+    EXPECT_TRUE(std::isnan(integrator.kick_and_measure(fused, fused.force, fused.torque, measure)));
+    EXPECT_TRUE(std::isnan(largest_step_fraction(fused, flow, dt, threads)));
   }
 }
 

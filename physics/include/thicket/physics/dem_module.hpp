@@ -120,6 +120,9 @@ class DemModule final : public PhysicsModule {
   // The first kick of `integrator`'s step (of the particles' forces), the neighbour list's
   // displacements and the drift, in one pass over the particles.
   void kick_and_drift(const VelocityVerlet& integrator);
+  // The step's last kick with these forces, returning the largest step fraction of the motion
+  // (the blow-up guard's measure, taken in the same pass).
+  double last_kick(std::span<const Vec3> forces, std::span<const Vec3> torques);
   // After a drift to `time`: the compression's box, then the neighbour list (rebuilt if the
   // motion asks for it) or the positions wrapped into the box.
   void settle_positions(double time);
@@ -146,6 +149,8 @@ class DemModule final : public PhysicsModule {
   bool update_stiffness();
   // The guard's checks; returns the largest step motion |v - u_inf| dt / d.
   double check_state() const;
+  // The same, given the largest step fraction measured after the last kick.
+  double check_state(double largest_fraction) const;
   [[nodiscard]] ForceContext force_context(double dt);
 
   ParticleSystem particles_;

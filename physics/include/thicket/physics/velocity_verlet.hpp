@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <span>
+#include <stdexcept>
 
 #include "thicket/physics/lees_edwards_box.hpp"
 #include "thicket/physics/pair_force_buffers.hpp"  // min_particles_per_parallel_loop
@@ -38,6 +39,13 @@ class VelocityVerlet {
   // `between` is inlined.
   template <class Between>
   double kick_and_drift(ParticleSystem& particles, LeesEdwardsBox& box, Between&& between) const;
+  // The step's last kick (with the given forces and torques) and a measure of each particle
+  // after its kick in one pass: returns the largest measure(k), NaN if any is NaN (e.g. the
+  // blow-up guard's step_fraction_sq_or_nan). Bitwise the same kick as kick(particles, force,
+  // torque).
+  template <class Measure>
+  double kick_and_measure(ParticleSystem& particles, std::span<const Vec3> force, std::span<const Vec3> torque,
+                          Measure&& measure) const;
 
   // One particle's kick and drift (the formulas of the loops above).
   static void kick_one(Vec3& velocity, Vec3& angular_velocity, const Vec3& force, const Vec3& torque, double mass,
@@ -77,6 +85,36 @@ double VelocityVerlet::kick_and_drift(ParticleSystem& particles, LeesEdwardsBox&
   }
   box.advance(dt_);
   return largest;
+}
+
+template <class Measure>
+double VelocityVerlet::kick_and_measure(ParticleSystem& particles, std::span<const Vec3> forces,
+                                        std::span<const Vec3> torques, Measure&& measure) const {
+  const double half = 0.5 * dt_;
+  const std::size_t n = particles.size();
+  if (forces.size() != n || torques.size() != n) {
+    throw std::invalid_argument("VelocityVerlet::kick_and_measure: a force and a torque for every particle");
+  }
+  Vec3* velocity = particles.velocity.data();
+  Vec3* angular_velocity = particles.angular_velocity.data();
+  const Vec3* force = forces.data();
+  const Vec3* torque = torques.data();
+  const double* mass = particles.mass.data();
+  const double* inertia = particles.inertia.data();
+  double largest = 0.0;
+  // A NaN measure is lost by the maximum and kept by the sum (0 * NaN is NaN).
+  double poison = 0.0;
+#ifdef _OPENMP
+#pragma omp parallel for num_threads(threads_) schedule(static) reduction(max : largest) reduction(+ : poison) \
+    if (n >= min_particles_per_parallel_loop)
+#endif
+  for (std::size_t k = 0; k < n; ++k) {
+    kick_one(velocity[k], angular_velocity[k], force[k], torque[k], mass[k], inertia[k], half);
+    const double value = measure(k);
+    largest = std::max(largest, value);
+    poison += value * 0.0;
+  }
+  return largest + poison;
 }
 
 }  // namespace thicket::physics
