@@ -23,8 +23,10 @@ double damping_ratio_of_restitution(double restitution) {
   return -log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
 }
 
-ContactForce::ContactForce(const ContactParameters& parameters)
-    : parameters_(parameters), tangential_stiffness_(parameters.tangential_ratio * parameters.stiffness) {
+ContactForce::ContactForce(const ContactParameters& parameters, std::size_t prefetch_from_particles)
+    : parameters_(parameters),
+      tangential_stiffness_(parameters.tangential_ratio * parameters.stiffness),
+      prefetch_from_particles_(prefetch_from_particles) {
   if (!(parameters.stiffness > 0.0) || !(parameters.damping >= 0.0) || !(parameters.damping_ratio >= 0.0) ||
       !std::isfinite(parameters.damping_ratio) || !(parameters.damping_per_mass >= 0.0) ||
       !std::isfinite(parameters.damping_per_mass)) {
@@ -101,6 +103,12 @@ void ContactForce::attach_springs(const ForceContext& context, const ParticleSys
   slot_generation_ = context.pair_generation;
 }
 
+namespace {
+// Pairs ahead whose j-side data the loop asks the cache for (the i side is sequential); 8 to
+// 32 gave the same rate at 1e5 spheres.
+constexpr std::size_t prefetch_distance = 16;
+}  // namespace
+
 void ContactForce::add_forces(const ForceContext& context, ParticleSystem& particles) {
   if (frictional()) attach_springs(context, particles);
   slot_pairs_ = context.pairs;
@@ -111,14 +119,21 @@ void ContactForce::add_forces(const ForceContext& context, ParticleSystem& parti
   for (auto& list : contacts_) list.value.clear();
   for (auto& deepest : deepest_) deepest.value.reset();
   for (TouchingPairRider* rider : context.riders) rider->begin_touching(context, particles, threads);
+  const bool prefetch = particles.size() >= prefetch_from_particles_;
   for_pair_ranges(context, particles, [&](int thread, std::size_t begin, std::size_t end, Vec3* force, Vec3* torque) {
     const auto t = static_cast<std::size_t>(thread);
-    add_range(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value, thread);
+    if (prefetch) {
+      add_range<true>(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value, thread);
+    } else {
+      add_range<false>(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value, thread);
+    }
   });
 }
 
+
 // The pair loop is written out in scalars: Eigen's 2-wide packets do not fit 3-vectors, and
 // the shuffles they need cost more than the arithmetic (callgrind, docs/benchmarks.md).
+template <bool prefetch>
 void ContactForce::add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin,
                              std::size_t end, Vec3* force, Vec3* torque, std::vector<TouchingPair>& touching,
                              std::optional<std::size_t>& deepest, int thread) {
@@ -140,8 +155,23 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
   std::uint8_t* spring_held = spring_held_.data();
   Vec3* stretch = stretch_.data();
   double deepest_fraction = 0.0;
+  const Vec3* angular_velocity = particles.angular_velocity.data();
   for (std::size_t p = begin; p < end; ++p) {
     const NeighbourPair& pair = pairs[p];
+    if (prefetch && p + prefetch_distance < end) {
+      const std::uint32_t ahead = pairs[p + prefetch_distance].j;
+      __builtin_prefetch(position + ahead);
+      __builtin_prefetch(radius + ahead);
+      __builtin_prefetch(velocity + ahead);
+      __builtin_prefetch(force + ahead, 1);
+      if (with_friction) {
+        __builtin_prefetch(angular_velocity + ahead);
+        __builtin_prefetch(torque + ahead, 1);
+        // The springs are in pair order, but read only for the touching pairs: gaps the
+        // hardware's stream detection misses (half of the friction's time at 1e5 spheres).
+        __builtin_prefetch(stretch + p + prefetch_distance, 1);
+      }
+    }
     const Vec3 branch = frame.separation(position[pair.i], position[pair.j], pair.image);
     const double rx = branch.x();
     const double ry = branch.y();

@@ -1,6 +1,7 @@
 #include "thicket/physics/contact_force.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -265,6 +266,48 @@ TEST(ContactForce, ManyBodyForcesSumToZero) {
   EXPECT_GT(contact.contacts(particles).size(), 100u);
   // Each pair contributes f and -f exactly; the total is the rounding of the summation.
   EXPECT_LT(sum.norm(), 1e-13 * magnitude);
+}
+
+// The prefetching pair loop (large systems) does the same arithmetic as the plain one: the
+// same forces, torques and springs, bit for bit, over steps that stretch and break springs.
+TEST(ContactForce, PrefetchingGivesBitwiseTheSameForcesTorquesAndSprings) {
+  std::mt19937_64 engine(11);
+  std::vector<ParticleSeed> seeds;
+  for (std::uint64_t k = 0; k < 3000; ++k) {
+    const auto r = [&] { return testing::unit_random(engine); };
+    seeds.push_back({k, k % 2 ? 1.0 : 1.4, Vec3(16 * r(), 16 * r(), 16 * r()), Vec3(r() - 0.5, r() - 0.5, r() - 0.5),
+                     Vec3(r() - 0.5, r() - 0.5, r() - 0.5)});
+  }
+  const LeesEdwardsBox box(Vec3(16, 16, 16), 1.0, 2.9);
+  ContactParameters parameters{stiffness, 10.0};
+  parameters.friction = 0.5;
+  ContactForce plain(parameters, std::numeric_limits<std::size_t>::max());
+  ContactForce prefetching(parameters, 0);
+  ParticleSystem a = make_particles(seeds, 1.0);
+  ParticleSystem b = a;
+  NeighbourList list(0.0, 0.3);
+  list.build(a.position, a.radius, box);
+  for (int step = 0; step < 3; ++step) {
+    ForceContext context{box, list.pairs(), 1e-2};
+    context.pair_generation = list.builds();
+    context.advance_history = step > 0;
+    a.clear_forces();
+    b.clear_forces();
+    plain.add_forces(context, a);
+    prefetching.add_forces(context, b);
+    ASSERT_EQ(a.force, b.force) << "step " << step;
+    ASSERT_EQ(a.torque, b.torque) << "step " << step;
+    // Move the spheres apart a little (springs break, others form) for the next evaluation.
+    for (std::size_t k = 0; k < a.size(); ++k) a.position[k] += 0.02 * a.velocity[k];
+    b.position = a.position;
+  }
+  std::vector<TangentialSpring> springs_a;
+  std::vector<TangentialSpring> springs_b;
+  for (const Contact& c : plain.contacts(a)) springs_a.push_back({a.id[c.i], a.id[c.j], c.tangential_stretch});
+  for (const Contact& c : prefetching.contacts(b)) springs_b.push_back({b.id[c.i], b.id[c.j], c.tangential_stretch});
+  EXPECT_GT(springs_a.size(), 500u);
+  ASSERT_EQ(springs_a.size(), springs_b.size());
+  for (std::size_t k = 0; k < springs_a.size(); ++k) EXPECT_EQ(springs_a[k].stretch, springs_b[k].stretch) << k;
 }
 
 }  // namespace

@@ -80,7 +80,13 @@ struct TouchingPair {
 // the positions (hence n) at the end of the step.
 class ContactForce final : public ForceTerm, public AdjustableStiffness {
  public:
-  explicit ContactForce(const ContactParameters& parameters);
+  // At and above `prefetch_from_particles` particles the pair loop asks the cache for the
+  // j-side particle data and the springs some pairs ahead (same arithmetic, bitwise the same
+  // forces): at 1e5-1e6 spheres those reads miss the caches and the prefetches double the
+  // rate; at 1e3 they cost 8% (docs/benchmarks.md "Prefetching in the contact loop").
+  static constexpr std::size_t default_prefetch_from_particles = 30000;
+  explicit ContactForce(const ContactParameters& parameters,
+                        std::size_t prefetch_from_particles = default_prefetch_from_particles);
 
   [[nodiscard]] std::string_view name() const override { return "contact"; }
   [[nodiscard]] std::optional<double> pair_reach() const override { return 0.0; }
@@ -122,6 +128,8 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
  private:
   // The contacts of pairs [begin, end), adding forces and torques into `force` and `torque`
   // (one thread's share).
+  // `prefetch`: ask the cache for the j-side particle data and the springs some pairs ahead.
+  template <bool prefetch>
   void add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin, std::size_t end,
                  Vec3* force, Vec3* torque, std::vector<TouchingPair>& touching, std::optional<std::size_t>& deepest,
                  int thread);
@@ -142,6 +150,7 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
 
   ContactParameters parameters_;
   double tangential_stiffness_;  // k_t
+  std::size_t prefetch_from_particles_;
   std::optional<StiffnessRuleSettings> rule_;
   // The contacts found by each thread at the last add_forces; thread order is pair order.
   std::vector<ThreadLocal<std::vector<TouchingPair>>> contacts_;
