@@ -13,6 +13,10 @@ pre-sheared state (strain 1, made by thicket) with every tangential spring relax
       isotropic FLD term only, flagHI = 0), dt 4e-4
   (c) contacts + squeeze lubrication + drag (lubricate/poly flaglog 0, flagfld 1, flagHI 1),
       dt 1e-4 (LAMMPS oscillates at 2e-4)
+  (clog) (c) with the log terms in both codes: lubricate/poly flaglog 1 and thicket's
+      lubrication model `full` (squeeze, shear and pump, and the rotational terms), dt 1e-4.
+      The two log models are not the same physics (see lammps_input), so (clog) is timed
+      only, not in the physics check by default.
 
 Default mode: for 1 and 2 threads (thicket: integrator.threads; LAMMPS: MPI ranks) and for
 --repetitions rounds, run every case in both codes, alternating the codes (and which goes first),
@@ -89,12 +93,15 @@ class Case:
     drag: bool
     lubrication: bool
     dt: float
+    log_terms: bool = False  # LAMMPS flaglog 1, thicket lubrication model `full`
 
 
 CASES = {
     "a": Case("a", "dry contacts", drag=False, lubrication=False, dt=4.0e-4),
     "b": Case("b", "contacts + Stokes drag", drag=True, lubrication=False, dt=4.0e-4),
     "c": Case("c", "contacts + lubrication + drag", drag=True, lubrication=True, dt=1.0e-4),
+    "clog": Case("clog", "contacts + lubrication with log terms + drag", drag=True, lubrication=True, dt=1.0e-4,
+                 log_terms=True),
 }
 
 
@@ -179,7 +186,8 @@ def thicket_forces(scene, case):
     if case.drag:
         forces["drag"] = {}
     if case.lubrication:
-        forces["lubrication"] = {"model": "normal", "gap_min": scene.gap_min, "gap_max": scene.gap_max}
+        forces["lubrication"] = {"model": "full" if case.log_terms else "normal", "gap_min": scene.gap_min,
+                                 "gap_max": scene.gap_max}
     return forces
 
 
@@ -416,7 +424,8 @@ def lammps_input(scene, case, start, steps, dt, sample_every=None, sample_file=N
         cut = lubrication_cutoffs(scene, start.diameters)
         largest = max(cut.values(), key=lambda c: c[1])
         flag_hi = 1 if case.lubrication else 0
-        lubricate = f"lubricate/poly {scene.viscosity!r} 0 1 {largest[0]!r} {largest[1]!r} {flag_hi} 0"
+        flag_log = 1 if case.log_terms else 0
+        lubricate = f"lubricate/poly {scene.viscosity!r} {flag_log} 1 {largest[0]!r} {largest[1]!r} {flag_hi} 0"
         lines += [f"pair_style hybrid/overlay {gran} {lubricate}",
                   "pair_coeff * * gran/hooke/history"]
         for (i, j), (inner, outer) in cut.items():
@@ -733,6 +742,12 @@ def fmt_stat(stat):
 EARLIER_LAMMPS = {"a": {1: 1.84e7, 2: 2.18e7}, "b": {1: 8.5e6, 2: 1.15e7}, "c": {1: 9.9e5, 2: 1.3e6}}
 
 
+def earlier_lammps(key, threads):
+    """The issue's LAMMPS figure of a case, '-' where it gave none (clog)."""
+    value = EARLIER_LAMMPS.get(key, {}).get(threads)
+    return "-" if value is None else f"{value:.3g}"
+
+
 def timing_table(timings, cases, threads_list, reps):
     lines = ["| case | dt | steps | threads/ranks | thicket particle-steps/s | LAMMPS particle-steps/s "
              "| thicket/LAMMPS | LAMMPS earlier (issue) |",
@@ -744,7 +759,7 @@ def timing_table(timings, cases, threads_list, reps):
                 f"| ({key}) {CASES[key].title} | {CASES[key].dt:g} | {entry['steps']} | {threads} | "
                 f"{entry['thicket_median']:.3g} [{entry['thicket_min']:.3g}, {entry['thicket_max']:.3g}] | "
                 f"{entry['lammps_median']:.3g} [{entry['lammps_min']:.3g}, {entry['lammps_max']:.3g}] | "
-                f"{entry['ratio']:.2f} | {EARLIER_LAMMPS[key].get(threads, float('nan')):.3g} |")
+                f"{entry['ratio']:.2f} | {earlier_lammps(key, threads)} |")
     lines.append("")
     lines.append(f"Median of {reps} rounds, [min, max] in brackets; the codes alternate within each "
                  "round and swap which goes first from round to round.")
@@ -941,13 +956,14 @@ def main():
     parser.add_argument("--workdir", type=Path, default=REPO / "build" / "peers-bench",
                         help="where scenes, inputs, logs and outputs go (default: build/peers-bench)")
     parser.add_argument("--fresh-start", action="store_true", help="make the initial state again")
-    parser.add_argument("--cases", default="a,b,c", help="cases to time (default a,b,c)")
+    parser.add_argument("--cases", default="a,b,c,clog", help="cases to time (default a,b,c,clog)")
     parser.add_argument("--threads", default="1,2", help="thread / rank counts (default 1,2)")
     parser.add_argument("--repetitions", type=int, default=3, help="rounds of alternating runs (default 3)")
     parser.add_argument("--steps-a", type=int, default=20000, help="steps of a timing run of (a)")
     parser.add_argument("--steps-b", type=int, default=20000, help="steps of a timing run of (b)")
     parser.add_argument("--steps-c", type=int, default=5000, help="steps of a timing run of (c)")
-    parser.add_argument("--physics-cases", default="a,b,c",
+    parser.add_argument("--steps-clog", type=int, default=5000, help="steps of a timing run of (clog)")
+    parser.add_argument("--physics-cases", default="a,b,c",  # not clog: other physics (README)
                         help="cases of the physics check (default a,b,c; '' for none)")
     parser.add_argument("--physics-strain-a", type=float, default=2.5, help="strain window of (a)")
     parser.add_argument("--physics-strain-b", type=float, default=2.5, help="strain window of (b)")
@@ -956,6 +972,8 @@ def main():
                         help="strain after the start before the averages of (a) begin")
     parser.add_argument("--physics-warmup-b", type=float, default=0.5, help="the same for (b)")
     parser.add_argument("--physics-warmup-c", type=float, default=0.1, help="the same for (c)")
+    parser.add_argument("--physics-strain-clog", type=float, default=0.6, help="strain window of (clog)")
+    parser.add_argument("--physics-warmup-clog", type=float, default=0.1, help="the same for (clog)")
     parser.add_argument("--sample-strain", type=float, default=0.01, help="sampling interval in strain")
     parser.add_argument("--accuracy", action="store_true", help="the long (c) comparison at equal accuracy")
     parser.add_argument("--thicket-dt", type=float, default=1.0e-4, help="thicket's dt in --accuracy")
