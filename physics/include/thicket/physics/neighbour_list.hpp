@@ -82,10 +82,14 @@ class NeighbourList {
   // its |d|^2; record_largest() then takes the largest of them into the rebuild rule.
   static double displace(Vec3& displacement, const Vec3& position, const Vec3& velocity, double shear_rate,
                          double dt) {
-    displacement.x() += (velocity.x() - shear_rate * position.y()) * dt;
-    displacement.y() += velocity.y() * dt;
-    displacement.z() += velocity.z() * dt;
-    return displacement.squaredNorm();
+    // In locals, and |d|^2 from them: reading the vector back right after its components were
+    // stored (squaredNorm's 16-byte load of x and y) stalls on the store forwarding, 40% of the
+    // kick-drift pass at 1e5 spheres (docs/benchmarks.md). The same sum, (x^2 + y^2) + z^2.
+    const double x = displacement.x() + (velocity.x() - shear_rate * position.y()) * dt;
+    const double y = displacement.y() + velocity.y() * dt;
+    const double z = displacement.z() + velocity.z() * dt;
+    displacement = Vec3(x, y, z);
+    return x * x + y * y + z * z;
   }
   [[nodiscard]] Vec3* displacements() { return displacement_.data(); }
   [[nodiscard]] double largest_displacement() const { return max_displacement_; }
