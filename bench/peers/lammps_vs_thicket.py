@@ -37,7 +37,7 @@ reports eta_s, Z and the contact stress with error bars and strain units per wal
 Timings: LAMMPS "Loop time of T on P procs for S steps" (the run loop, without set-up);
 thicket run.wall_seconds of --summary (the stepping loop, without set-up). Everything the
 script writes goes to --workdir (default build/peers-bench); the results table also to
-bench/peers/results/<date>[-accuracy].md and .json.
+bench/peers/results/<date>[-accuracy][-2, -3, ... for a later run of the same day].md and .json.
 
 The parameter mapping between the codes, with the LAMMPS source lines it rests on, is in
 README.md and in the comments of lammps_input() below.
@@ -819,6 +819,10 @@ def write_results(lines, payload, suffix):
     results = HERE / "results"
     results.mkdir(exist_ok=True)
     stem = datetime.date.today().isoformat() + suffix
+    # Never replace an earlier run's results (another run of the same day gets -2, -3, ...).
+    base, number = stem, 2
+    while (results / f"{stem}.md").exists() or (results / f"{stem}.json").exists():
+        stem, number = f"{base}-{number}", number + 1
     (results / f"{stem}.md").write_text("\n".join(lines) + "\n")
     (results / f"{stem}.json").write_text(json.dumps(payload, indent=2, default=float) + "\n")
     log(f"\nwritten: {results / (stem + '.md')} and .json")
