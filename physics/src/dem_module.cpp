@@ -218,7 +218,7 @@ double DemModule::check_state() const {
 double DemModule::check_state(double largest_fraction) const {
   const BlowUpGuard guard(options_.bounds, clock_);
   const double step_fraction =
-      guard.check_particles(particles_, box_.flow(), integrator_.timestep(), largest_fraction);
+      guard.check_measured_particles(particles_, box_.flow(), integrator_.timestep(), largest_fraction);
   for (const auto& term : terms_) term->check_bounds(guard, particles_);
   return step_fraction;
 }

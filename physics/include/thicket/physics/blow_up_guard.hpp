@@ -48,8 +48,8 @@ class BlowUpGuard {
                        int threads = 1) const;
   // The same check, given the cheap pass's result (largest_step_fraction, or the same measure
   // taken in another pass over the particles): only a state beyond the bound is searched.
-  double check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
-                         double largest_fraction) const;
+  double check_measured_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
+                                  double largest_fraction) const;
   void check_overlap(std::uint64_t id_i, std::uint64_t id_j, double overlap, double smaller_diameter) const;
 
  private:
