@@ -34,11 +34,6 @@ double largest_step_fraction(const ParticleSystem& particles, const SimpleShearF
   return std::sqrt(largest_fraction_sq + poison);
 }
 
-double BlowUpGuard::check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
-                                    int threads) const {
-  return check_measured_particles(particles, flow, dt, largest_step_fraction(particles, flow, dt, threads));
-}
-
 double BlowUpGuard::check_measured_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
                                              double largest) const {
   // The cheap pass first; only a state beyond the bound (or not finite) is searched again

@@ -22,21 +22,8 @@ void VelocityVerlet::set_timestep(double timestep) {
 void VelocityVerlet::kick(ParticleSystem& particles) const { kick(particles, particles.force, particles.torque); }
 
 void VelocityVerlet::kick(ParticleSystem& particles, std::span<const Vec3> forces, std::span<const Vec3> torques) const {
-  const double half = 0.5 * dt_;
-  const std::size_t n = particles.size();
-  if (forces.size() != n || torques.size() != n) {
-    throw std::invalid_argument("VelocityVerlet::kick: a force and a torque for every particle");
-  }
-  Vec3* velocity = particles.velocity.data();
-  Vec3* angular_velocity = particles.angular_velocity.data();
-  const Vec3* force = forces.data();
-  const Vec3* torque = torques.data();
-  const double* mass = particles.mass.data();
-  const double* inertia = particles.inertia.data();
-#pragma omp parallel for num_threads(threads_) schedule(static) if (n >= min_particles_per_parallel_loop)
-  for (std::size_t k = 0; k < n; ++k) {
-    kick_one(velocity[k], angular_velocity[k], force[k], torque[k], mass[k], inertia[k], half);
-  }
+  // The last kick's loop with nothing measured: one loop for both.
+  kick_and_measure(particles, forces, torques, [](std::size_t) { return 0.0; });
 }
 
 void VelocityVerlet::drift(ParticleSystem& particles, LeesEdwardsBox& box) const {

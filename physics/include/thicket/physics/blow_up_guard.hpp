@@ -41,13 +41,10 @@ class BlowUpGuard {
  public:
   BlowUpGuard(const BlowUpBounds& bounds, const Clock& clock) : bounds_(bounds), clock_(clock) {}
 
-  // Non-finite positions or velocities, and the step displacement |v - u_inf(x)| dt; the
-  // cheap first pass runs on `threads` threads. Returns the largest |v - u_inf(x)| dt / d
-  // (the adaptive time step's measure of the motion).
-  double check_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
-                       int threads = 1) const;
-  // The same check, given the cheap pass's result (largest_step_fraction, or the same measure
-  // taken in another pass over the particles): only a state beyond the bound is searched.
+  // Non-finite positions or velocities, and the step displacement |v - u_inf(x)| dt, given
+  // the cheap pass's result (largest_step_fraction, or the same measure taken in another pass
+  // over the particles): only a state beyond the bound is searched, for the particle to name.
+  // Returns the largest |v - u_inf(x)| dt / d (the adaptive time step's measure of the motion).
   double check_measured_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
                                   double largest_fraction) const;
   void check_overlap(std::uint64_t id_i, std::uint64_t id_j, double overlap, double smaller_diameter) const;

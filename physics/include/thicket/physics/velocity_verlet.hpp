@@ -93,7 +93,7 @@ double VelocityVerlet::kick_and_measure(ParticleSystem& particles, std::span<con
   const double half = 0.5 * dt_;
   const std::size_t n = particles.size();
   if (forces.size() != n || torques.size() != n) {
-    throw std::invalid_argument("VelocityVerlet::kick_and_measure: a force and a torque for every particle");
+    throw std::invalid_argument("VelocityVerlet: a kick needs a force and a torque for every particle");
   }
   Vec3* velocity = particles.velocity.data();
   Vec3* angular_velocity = particles.angular_velocity.data();
