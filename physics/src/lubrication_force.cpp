@@ -60,44 +60,82 @@ void LubricationForce::add_forces(const ForceContext& context, ParticleSystem& p
   });
 }
 
-// The pair's force on i from its resistances, added to both spheres with their torques.
-Vec3 LubricationForce::add_pair_force(PairShare share, bool full, const LubricationResistance& resistance,
-                                      const Vec3& n, const Vec3& v_ij, double approach, std::uint32_t i,
-                                      std::uint32_t j, const ParticleSystem& particles, Vec3* force, Vec3* torque) {
-  Vec3 force_on_i;
+namespace {
+// Of a pair's force: all of it, its normal resistance's part (-(S + X)(v_ij . n) n), or the rest.
+enum class PairShare { whole, normal, rest };
+
+// The pair's force on i from its resistances, added to both spheres with their torques. In
+// scalars and file-local so that it is inlined into the pair loop: as a call through the
+// library's symbol table (12 arguments, Eigen temporaries) it was a quarter of the paper
+// scene's instructions (callgrind, docs/benchmarks.md, "The lubrication kernel in scalars").
+// Each component is the expression the Eigen form evaluated, in its order ((a + b) + c, a dot
+// product as (x + y) + z), so the bits are the same (the reference scenes, tested).
+inline Vec3 add_pair_force(PairShare share, bool full, const LubricationResistance& resistance, const Vec3& n,
+                           const Vec3& v_ij, double approach, std::uint32_t i, std::uint32_t j,
+                           const Vec3* angular_velocity, Vec3* force, Vec3* torque) {
+  const double nx = n.x();
+  const double ny = n.y();
+  const double nz = n.z();
+  double fx = 0.0;
+  double fy = 0.0;
+  double fz = 0.0;
   if (!full) {
     const double normal = resistance.squeeze * approach;
-    force_on_i = Vec3(-normal * n.x(), -normal * n.y(), -normal * n.z());
-  } else if (share == PairShare::normal) {
-    force_on_i = -resistance.normal() * approach * n;
+    fx = -normal * nx;
+    fy = -normal * ny;
+    fz = -normal * nz;
   } else {
-    // The whole pair force, or (share: the rest) all of it but the normal resistance's.
-    force_on_i = share == PairShare::whole ? Vec3(-resistance.normal() * approach * n) : Vec3::Zero();
-    const Vec3& omega_i = particles.angular_velocity[i];
-    const Vec3& omega_j = particles.angular_velocity[j];
-    const Vec3 tangential_velocity = v_ij - approach * n;
-    force_on_i += -resistance.shear * tangential_velocity + resistance.pump_i * omega_i.cross(n) +
-                  resistance.pump_j * omega_j.cross(n);
-    // The torque on j is the torque on i with i <-> j: n -> -n and v_ij -> v_ji, so
-    // v_ji x (-n) = v_ij x n, and beta -> 1/beta turns Y^B_11 into Y^B_21 and Y^C_11 into
-    // Y^C_11 seen from j (Y^C_12 is symmetric).
-    const Vec3 slide = v_ij.cross(n);
-    const auto tangential = [&n](const Vec3& w) { return Vec3(w - w.dot(n) * n); };
-    torque[i] +=
-        -resistance.pump_i * slide - tangential(resistance.rotation_i * omega_i + resistance.rotation_ij * omega_j);
-    torque[j] +=
-        -resistance.pump_j * slide - tangential(resistance.rotation_j * omega_j + resistance.rotation_ij * omega_i);
+    if (share != PairShare::rest) {
+      const double magnitude = -resistance.normal() * approach;
+      fx = magnitude * nx;
+      fy = magnitude * ny;
+      fz = magnitude * nz;
+    }
+    if (share != PairShare::normal) {
+      // The tangential, pump and rotation terms: F += -Y^A (I - nn).v_ij + Y^B_11 (omega_i x n)
+      // + Y^B_21 (omega_j x n).
+      const Vec3& w_i = angular_velocity[i];
+      const Vec3& w_j = angular_velocity[j];
+      const double tx = v_ij.x() - approach * nx;
+      const double ty = v_ij.y() - approach * ny;
+      const double tz = v_ij.z() - approach * nz;
+      const double shear = -resistance.shear;
+      const double pump_i = resistance.pump_i;
+      const double pump_j = resistance.pump_j;
+      fx += (shear * tx + pump_i * (w_i.y() * nz - w_i.z() * ny)) + pump_j * (w_j.y() * nz - w_j.z() * ny);
+      fy += (shear * ty + pump_i * (w_i.z() * nx - w_i.x() * nz)) + pump_j * (w_j.z() * nx - w_j.x() * nz);
+      fz += (shear * tz + pump_i * (w_i.x() * ny - w_i.y() * nx)) + pump_j * (w_j.x() * ny - w_j.y() * nx);
+      // The torque on j is the torque on i with i <-> j: n -> -n and v_ij -> v_ji, so
+      // v_ji x (-n) = v_ij x n, and beta -> 1/beta turns Y^B_11 into Y^B_21 and Y^C_11 into
+      // Y^C_11 seen from j (Y^C_12 is symmetric). T_i = -Y^B_11 (v_ij x n) - (I - nn).u_i with
+      // u_i = Y^C_11 omega_i + Y^C_12 omega_j.
+      const double sx = v_ij.y() * nz - v_ij.z() * ny;
+      const double sy = v_ij.z() * nx - v_ij.x() * nz;
+      const double sz = v_ij.x() * ny - v_ij.y() * nx;
+      const auto add_torque = [&](Vec3& t, double pump, double rotation_own, const Vec3& w_own, const Vec3& w_other) {
+        const double ux = rotation_own * w_own.x() + resistance.rotation_ij * w_other.x();
+        const double uy = rotation_own * w_own.y() + resistance.rotation_ij * w_other.y();
+        const double uz = rotation_own * w_own.z() + resistance.rotation_ij * w_other.z();
+        const double along = (ux * nx + uy * ny) + uz * nz;
+        t.x() += -pump * sx - (ux - along * nx);
+        t.y() += -pump * sy - (uy - along * ny);
+        t.z() += -pump * sz - (uz - along * nz);
+      };
+      add_torque(torque[i], pump_i, resistance.rotation_i, w_i, w_j);
+      add_torque(torque[j], pump_j, resistance.rotation_j, w_j, w_i);
+    }
   }
   Vec3& f_i = force[i];
   Vec3& f_j = force[j];
-  f_i.x() += force_on_i.x();
-  f_i.y() += force_on_i.y();
-  f_i.z() += force_on_i.z();
-  f_j.x() -= force_on_i.x();
-  f_j.y() -= force_on_i.y();
-  f_j.z() -= force_on_i.z();
-  return force_on_i;
+  f_i.x() += fx;
+  f_i.y() += fy;
+  f_i.z() += fz;
+  f_j.x() -= fx;
+  f_j.y() -= fy;
+  f_j.z() -= fz;
+  return {fx, fy, fz};
 }
+}  // namespace
 
 void LubricationForce::begin_touching(const ForceContext& context, const ParticleSystem& particles,
                                       std::size_t threads) {
@@ -155,6 +193,7 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
   const double gap_max = parameters_.gap_max;
   const double gap_min = parameters_.gap_min;
   const NeighbourPair* pairs = context.pairs.data();  // a local: see ContactForce::add_range
+  const Vec3* angular_velocity = particles.angular_velocity.data();
   const std::uint8_t* species = particles.species.data();
   const double* species_radius = species_radius_.data();
   const LubricationCoefficients* table = coefficients_.data();
@@ -212,7 +251,7 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
       resistance = lubrication_resistance(parameters_.model, parameters_.viscosity, a_i, a_j, effective_gap);
     }
     const Vec3 force_on_i =
-        add_pair_force(share, full, resistance, n, v_ij, approach, pair.i, pair.j, particles, force, torque);
+        add_pair_force(share, full, resistance, n, v_ij, approach, pair.i, pair.j, angular_velocity, force, torque);
 
     // "Touching" by the test ContactForce uses, so the records of the same pairs are annotated.
     lubricated.push_back({pair.i, pair.j, branch, force_on_i, is_touching});

@@ -279,6 +279,88 @@ TEST(LubricationForce, TheSizesTableGivesBitwiseThePairsOwnResistances) {
   }
 }
 
+// The full model's pair force and torques as the force loop wrote them in Eigen until
+// 2026-12-18, each term one Eigen expression: the loop's scalar kernel (and any later rewrite of
+// it) must give the same bits, so that a scene runs bitwise as before.
+PairResult eigen_form_of_the_full_model(const LubricationParameters& parameters, const ParticleSystem& particles,
+                                        const PairFrame& frame, const NeighbourPair& pair) {
+  const double a_i = particles.radius[pair.i];
+  const double a_j = particles.radius[pair.j];
+  const double touching = a_i + a_j;
+  const Vec3 branch = frame.separation(particles.position[pair.i], particles.position[pair.j], pair.image);
+  const double distance = std::sqrt(branch.x() * branch.x() + branch.y() * branch.y() + branch.z() * branch.z());
+  const double inverse = 1.0 / distance;
+  const Vec3 n(branch.x() * inverse, branch.y() * inverse, branch.z() * inverse);
+  const double regularised_gap = parameters.gap_min * (0.5 * touching);
+  const double effective_gap = !(distance - touching > regularised_gap) ? regularised_gap : distance - touching;
+  const LubricationResistance resistance =
+      lubrication_resistance(LubricationModel::full, parameters.viscosity, a_i, a_j, effective_gap);
+  const Vec3 v_ij = frame.relative_velocity(particles.velocity[pair.i], particles.velocity[pair.j], pair.image);
+  const double approach = v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z();
+  const Vec3& omega_i = particles.angular_velocity[pair.i];
+  const Vec3& omega_j = particles.angular_velocity[pair.j];
+  Vec3 force_on_i = Vec3(-resistance.normal() * approach * n);
+  const Vec3 tangential_velocity = v_ij - approach * n;
+  force_on_i += -resistance.shear * tangential_velocity + resistance.pump_i * omega_i.cross(n) +
+                resistance.pump_j * omega_j.cross(n);
+  const Vec3 slide = v_ij.cross(n);
+  const auto tangential = [&n](const Vec3& w) { return Vec3(w - w.dot(n) * n); };
+  PairResult result;
+  result.force_i = force_on_i;
+  result.force_j = -force_on_i;
+  result.torque_i =
+      -resistance.pump_i * slide - tangential(resistance.rotation_i * omega_i + resistance.rotation_ij * omega_j);
+  result.torque_j =
+      -resistance.pump_j * slide - tangential(resistance.rotation_j * omega_j + resistance.rotation_ij * omega_i);
+  return result;
+}
+
+TEST(LubricationForce, TheFullModelsKernelGivesBitwiseItsEigenForm) {
+  // Random unequal pairs through the sheared boundary, apart (inside and beyond h_min, where
+  // the logarithm is computed) and in overlap, moving and spinning: every component equal.
+  const LeesEdwardsBox box(Vec3(10, 10, 10), 1.0, 1.7);
+  const LubricationParameters parameters{LubricationModel::full, 1.3, 1e-2, 0.1};
+  std::mt19937_64 engine(11);
+  const auto random_vector = [&] {
+    return Vec3(testing::unit_random(engine) - 0.5, testing::unit_random(engine) - 0.5,
+                testing::unit_random(engine) - 0.5);
+  };
+  int beyond_gap_min = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const double d_i = trial % 2 == 0 ? 1.0 : 1.4;
+    const double d_j = trial % 3 == 0 ? 1.0 : 1.4;
+    const Vec3 x_i(2.0, 0.1, 3.0);
+    Vec3 n = random_vector();
+    n.y() = -std::abs(n.y()) - 0.2;  // downwards, so that j lies beyond y = 0
+    n.normalize();
+    // Gaps from -0.01 (overlap) to 0.05 of the mean radius (h_min is 0.01 of it).
+    const double mean_radius = 0.25 * (d_i + d_j);
+    const double gap = (-0.01 + 0.06 * testing::unit_random(engine)) * mean_radius;
+    if (gap > parameters.gap_min * mean_radius) ++beyond_gap_min;
+    Vec3 x_j = x_i + (0.5 * (d_i + d_j) + gap) * n;
+    Vec3 ignored = Vec3::Zero();
+    box.wrap(x_j, ignored);
+    const std::vector<ParticleSeed> seeds{sphere(0, d_i, x_i, random_vector(), random_vector()),
+                                          sphere(1, d_j, x_j, random_vector(), random_vector())};
+    ParticleSystem particles = make_particles(seeds, 1.0);
+    LubricationForce term(parameters, 0.7);
+    std::vector<NeighbourPair> pairs{{0, 1}};
+    const MinimumImage separation = box.minimum_image(particles.position[0], particles.position[1]);
+    for (std::size_t c = 0; c < 3; ++c) pairs[0].image[c] = static_cast<std::int8_t>(separation.image[c]);
+    const ForceContext context{box, pairs, 1e-5};
+    term.add_forces(context, particles);
+    const PairResult expected = eigen_form_of_the_full_model(parameters, particles, context.pair_frame(), pairs[0]);
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(particles.force[0][c], expected.force_i[c]) << trial;
+      EXPECT_EQ(particles.force[1][c], expected.force_j[c]) << trial;
+      EXPECT_EQ(particles.torque[0][c], expected.torque_i[c]) << trial;
+      EXPECT_EQ(particles.torque[1][c], expected.torque_j[c]) << trial;
+    }
+    ASSERT_GT(expected.force_i.norm(), 0.0);
+  }
+  EXPECT_GT(beyond_gap_min, 100);  // most trials compute the logarithm, not the h_min table
+}
+
 TEST(LubricationForce, FullModelTermsOneByOneForEqualSpheres) {
   // Equal spheres (beta = 1), each motion alone, against the coefficients simplified by hand:
   // X = (27/20) pi eta a L, Y^A = pi eta a L, Y^B_11 = Y^B_21 = -pi eta a^2 L,

@@ -76,11 +76,6 @@ class LubricationForce final : public ForceTerm, public TouchingPairRider {
   // Pairs [begin, end): one thread's share, adding into `force` and `torque`.
   void add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin, std::size_t end,
                  Vec3* force, Vec3* torque, std::vector<LubricatedPair>& lubricated) const;
-  // Of a pair's force: all of it, its normal resistance's part (-(S + X)(v_ij . n) n), or the rest.
-  enum class PairShare { whole, normal, rest };
-  static Vec3 add_pair_force(PairShare share, bool full, const LubricationResistance& resistance, const Vec3& n,
-                             const Vec3& v_ij, double approach, std::uint32_t i, std::uint32_t j,
-                             const ParticleSystem& particles, Vec3* force, Vec3* torque);
   // Every pair of the last evaluation of each part, in pair order within a part.
   template <class Visit>
   void for_each_pair(Visit&& visit) const {
