@@ -36,6 +36,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS CXX)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options filesystem graph)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# Highway (libhwy-dev): its headers only (physics/src/pair_kernels.cpp says why).
+find_path(THICKET_HWY_INCLUDE_DIR hwy/highway.h REQUIRED)
 
 # Dependencies point one way: framework <- physics, framework <- graphs <- observers <- app.
 add_subdirectory(framework)

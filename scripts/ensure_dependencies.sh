@@ -7,6 +7,8 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libboost-dev libboost-program-options-dev libboost-graph-dev libboost-filesystem-dev
   libeigen3-dev libhdf5-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libomp-dev
+  # Highway: the pair kernels' SIMD lanes with run-time dispatch (physics/src/pair_kernels.cpp).
+  libhwy-dev
   python3-numpy python3-h5py python3-matplotlib python3-scipy python3-yaml python3-networkx
   openmpi-bin
   # The fuzz preset (fuzz/, docs/fuzzing.md): clang with libFuzzer and the sanitizer runtimes

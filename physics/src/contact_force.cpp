@@ -11,6 +11,7 @@
 
 #include "pair_ranges.hpp"
 #include "thicket/physics/pair_dashpot.hpp"
+#include "thicket/physics/pair_kernels.hpp"
 
 namespace thicket::physics {
 
@@ -23,10 +24,11 @@ double damping_ratio_of_restitution(double restitution) {
   return -log_e / std::sqrt(std::numbers::pi * std::numbers::pi + log_e * log_e);
 }
 
-ContactForce::ContactForce(const ContactParameters& parameters, std::size_t prefetch_from_particles)
+ContactForce::ContactForce(const ContactParameters& parameters, std::size_t prefetch_from_particles, Loop loop)
     : parameters_(parameters),
       tangential_stiffness_(parameters.tangential_ratio * parameters.stiffness),
-      prefetch_from_particles_(prefetch_from_particles) {
+      prefetch_from_particles_(prefetch_from_particles),
+      loop_(loop) {
   if (!(parameters.stiffness > 0.0) || !(parameters.damping >= 0.0) || !(parameters.damping_ratio >= 0.0) ||
       !std::isfinite(parameters.damping_ratio) || !(parameters.damping_per_mass >= 0.0) ||
       !std::isfinite(parameters.damping_per_mass)) {
@@ -107,6 +109,22 @@ namespace {
 // Pairs ahead whose j-side data the loop asks the cache for (the i side is sequential); 8 to
 // 32 gave the same rate at 1e5 spheres.
 constexpr std::size_t prefetch_distance = 16;
+
+// The j-side data of the pair `prefetch_distance` pairs on, and (with friction: a non-null
+// angular_velocity) its spring: the springs are in pair order, but read only for the touching
+// pairs, gaps the hardware's stream detection misses (half of the friction's time at 1e5 spheres).
+inline void prefetch_pair(std::uint32_t j, const Vec3* position, const double* radius, const Vec3* velocity,
+                          Vec3* force, const Vec3* angular_velocity, Vec3* torque, Vec3* spring) {
+  __builtin_prefetch(position + j);
+  __builtin_prefetch(radius + j);
+  __builtin_prefetch(velocity + j);
+  __builtin_prefetch(force + j, 1);
+  if (angular_velocity != nullptr) {
+    __builtin_prefetch(angular_velocity + j);
+    __builtin_prefetch(torque + j, 1);
+    __builtin_prefetch(spring, 1);
+  }
+}
 }  // namespace
 
 void ContactForce::add_forces(const ForceContext& context, ParticleSystem& particles) {
@@ -120,9 +138,15 @@ void ContactForce::add_forces(const ForceContext& context, ParticleSystem& parti
   for (auto& deepest : deepest_) deepest.value.reset();
   for (TouchingPairRider* rider : context.riders) rider->begin_touching(context, particles, threads);
   const bool prefetch = particles.size() >= prefetch_from_particles_;
+  // The riders' terms are called per touching pair from the scalar loop (multiple time steps).
+  const bool in_lanes = loop_ == Loop::lanes && context.riders.empty();
   for_pair_ranges(context, particles, [&](int thread, std::size_t begin, std::size_t end, Vec3* force, Vec3* torque) {
     const auto t = static_cast<std::size_t>(thread);
-    if (prefetch) {
+    if (in_lanes && prefetch) {
+      add_range_in_lanes<true>(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value);
+    } else if (in_lanes) {
+      add_range_in_lanes<false>(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value);
+    } else if (prefetch) {
       add_range<true>(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value, thread);
     } else {
       add_range<false>(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value, thread);
@@ -159,18 +183,8 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
   for (std::size_t p = begin; p < end; ++p) {
     const NeighbourPair& pair = pairs[p];
     if (prefetch && p + prefetch_distance < end) {
-      const std::uint32_t ahead = pairs[p + prefetch_distance].j;
-      __builtin_prefetch(position + ahead);
-      __builtin_prefetch(radius + ahead);
-      __builtin_prefetch(velocity + ahead);
-      __builtin_prefetch(force + ahead, 1);
-      if (with_friction) {
-        __builtin_prefetch(angular_velocity + ahead);
-        __builtin_prefetch(torque + ahead, 1);
-        // The springs are in pair order, but read only for the touching pairs: gaps the
-        // hardware's stream detection misses (half of the friction's time at 1e5 spheres).
-        __builtin_prefetch(stretch + p + prefetch_distance, 1);
-      }
+      prefetch_pair(pairs[p + prefetch_distance].j, position, radius, velocity, force,
+                    with_friction ? angular_velocity : nullptr, torque, stretch + p + prefetch_distance);
     }
     const Vec3 branch = frame.separation(position[pair.i], position[pair.j], pair.image);
     const double rx = branch.x();
@@ -229,6 +243,162 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
       deepest = touching.size() - 1;
     }
   }
+}
+
+template <bool prefetch>
+void ContactForce::add_range_in_lanes(const ForceContext& context, const ParticleSystem& particles,
+                                      std::size_t begin, std::size_t end, Vec3* force, Vec3* torque,
+                                      std::vector<TouchingPair>& touching, std::optional<std::size_t>& deepest) {
+  // Three passes over batches of touching pairs: the screening, the springs of the pairs that
+  // stopped touching and the gathering of the touching ones in scalars; their forces, friction
+  // and new springs in SIMD lanes; their sums into the spheres, records and springs in pair
+  // order, so each sphere's sum is added up in the scalar loop's order (add_range<>).
+  const bool with_friction = frictional();
+  const PairFrame& frame = frame_;
+  const Vec3* position = particles.position.data();
+  const Vec3* velocity = particles.velocity.data();
+  const Vec3* angular_velocity = particles.angular_velocity.data();
+  const double* radius = particles.radius.data();
+  const double stiffness = parameters_.stiffness;
+  const double damping = parameters_.damping;
+  const double damping_ratio = parameters_.damping_ratio;
+  const double damping_per_mass = parameters_.damping_per_mass;
+  const bool per_pair_damping = damping_ratio > 0.0 || damping_per_mass > 0.0;
+  const double* mass = particles.mass.data();
+  const NeighbourPair* pairs = context.pairs.data();
+  std::uint8_t* spring_held = spring_held_.data();
+  Vec3* stretch = stretch_.data();
+  const FrictionLaw friction_law = parameters_.friction_law();
+  ContactLaw law;
+  law.stiffness = stiffness;
+  law.tangential_stiffness = tangential_stiffness_;
+  law.timestep = context.timestep;
+  law.advance_history = context.advance_history;
+  law.with_friction = with_friction;
+  law.friction = friction_law.friction;
+  law.critical_load = friction_law.critical_load;
+  law.reduced_cap = friction_law.cap == FrictionCap::reduced;
+  double deepest_fraction = 0.0;
+  ContactBatch batch;
+  std::array<std::uint32_t, pair_batch_size> batch_slots;
+  std::size_t count = 0;
+  const auto flush = [&] {
+    // Finite inputs in the lanes past the last pair (computed and thrown away).
+    for (std::size_t k = count; k < pair_batch_size && k % 8 != 0; ++k) {
+      batch.distance[k] = 1.0;
+      for (double* lane : {batch.rx, batch.ry, batch.rz, batch.touching, batch.vx, batch.vy, batch.vz, batch.damping,
+                           batch.a_i, batch.a_j, batch.wix, batch.wiy, batch.wiz, batch.wjx, batch.wjy, batch.wjz,
+                           batch.sx, batch.sy, batch.sz, batch.held}) {
+        lane[k] = 0.0;
+      }
+    }
+    contact_kernel(law, batch, count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::uint32_t p = batch_slots[k];
+      const NeighbourPair& pair = pairs[p];
+      TouchingPair& contact = touching.emplace_back();
+      contact.slot = p;
+      contact.normal_force = batch.normal_force[k];
+      if (with_friction) {
+        if (batch.state[k] == contact_state_frictionless) {
+          contact.state = ContactState::frictionless;
+          if (spring_held[p]) {
+            spring_held[p] = 0;
+            stretch[p] = Vec3::Zero();
+          }
+        } else {
+          contact.state = batch.state[k] == contact_state_sliding ? ContactState::sliding : ContactState::sticking;
+          const double a_i = batch.a_i[k];
+          const double a_j = batch.a_j[k];
+          Vec3& torque_i = torque[pair.i];
+          Vec3& torque_j = torque[pair.j];
+          torque_i.x() += a_i * batch.cx[k];
+          torque_i.y() += a_i * batch.cy[k];
+          torque_i.z() += a_i * batch.cz[k];
+          torque_j.x() += a_j * batch.cx[k];
+          torque_j.y() += a_j * batch.cy[k];
+          torque_j.z() += a_j * batch.cz[k];
+          const double sx = batch.sx[k];
+          const double sy = batch.sy[k];
+          const double sz = batch.sz[k];
+          stretch[p] = Vec3(sx, sy, sz);
+          spring_held[p] = (sx != 0.0 || sy != 0.0 || sz != 0.0) ? 1 : 0;
+        }
+      }
+      Vec3& f_i = force[pair.i];
+      Vec3& f_j = force[pair.j];
+      f_i.x() += batch.fx[k];
+      f_i.y() += batch.fy[k];
+      f_i.z() += batch.fz[k];
+      f_j.x() -= batch.fx[k];
+      f_j.y() -= batch.fy[k];
+      f_j.z() -= batch.fz[k];
+      const double overlap = batch.touching[k] - batch.distance[k];
+      const double fraction = overlap / (2.0 * std::min(batch.a_i[k], batch.a_j[k]));
+      if (fraction > deepest_fraction) {
+        deepest_fraction = fraction;
+        deepest = touching.size() - 1;
+      }
+    }
+    count = 0;
+  };
+  for (std::size_t p = begin; p < end; ++p) {
+    const NeighbourPair& pair = pairs[p];
+    if (prefetch && p + prefetch_distance < end) {
+      prefetch_pair(pairs[p + prefetch_distance].j, position, radius, velocity, force,
+                    with_friction ? angular_velocity : nullptr, torque, stretch + p + prefetch_distance);
+    }
+    const Vec3 branch = frame.separation(position[pair.i], position[pair.j], pair.image);
+    const double rx = branch.x();
+    const double ry = branch.y();
+    const double rz = branch.z();
+    const double distance_sq = rx * rx + ry * ry + rz * rz;
+    const double a_i = radius[pair.i];
+    const double a_j = radius[pair.j];
+    const double touching_distance = a_i + a_j;
+    if (distance_sq >= touching_distance * touching_distance) {
+      if (with_friction && spring_held[p]) {
+        spring_held[p] = 0;
+        stretch[p] = Vec3::Zero();
+      }
+      continue;
+    }
+    const Vec3 v_ij = frame.relative_velocity(velocity[pair.i], velocity[pair.j], pair.image);
+    batch.rx[count] = rx;
+    batch.ry[count] = ry;
+    batch.rz[count] = rz;
+    batch.distance[count] = std::sqrt(distance_sq);
+    batch.touching[count] = touching_distance;
+    batch.vx[count] = v_ij.x();
+    batch.vy[count] = v_ij.y();
+    batch.vz[count] = v_ij.z();
+    // The masses are read only for a per-pair dashpot.
+    batch.damping[count] =
+        per_pair_damping
+            ? pair_dashpot(damping, damping_ratio, damping_per_mass, stiffness, reduced_mass(mass[pair.i], mass[pair.j]))
+            : damping;
+    batch.a_i[count] = a_i;
+    batch.a_j[count] = a_j;
+    if (with_friction) {
+      const Vec3& w_i = angular_velocity[pair.i];
+      const Vec3& w_j = angular_velocity[pair.j];
+      batch.wix[count] = w_i.x();
+      batch.wiy[count] = w_i.y();
+      batch.wiz[count] = w_i.z();
+      batch.wjx[count] = w_j.x();
+      batch.wjy[count] = w_j.y();
+      batch.wjz[count] = w_j.z();
+      const bool held = spring_held[p] != 0;
+      const Vec3 stored = held ? stretch[p] : Vec3::Zero();
+      batch.sx[count] = stored.x();
+      batch.sy[count] = stored.y();
+      batch.sz[count] = stored.z();
+      batch.held[count] = held ? 1.0 : 0.0;
+    }
+    batch_slots[count] = static_cast<std::uint32_t>(p);
+    if (++count == pair_batch_size) flush();
+  }
+  if (count > 0) flush();
 }
 
 Vec3 ContactForce::apply_friction(const ForceContext& context, const ParticleSystem& particles, std::size_t slot,

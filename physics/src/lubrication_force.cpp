@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>  // cross products
 
 #include "pair_ranges.hpp"
+#include "thicket/physics/pair_kernels.hpp"
 
 namespace thicket::physics {
 
@@ -152,6 +153,27 @@ bool tabled_pair(const double* species_radius, std::size_t species_count, std::u
                  double a_i, double a_j) {
   return s_i < species_count && s_j < species_count && species_radius[s_i] == a_i && species_radius[s_j] == a_j;
 }
+
+// A pair's resistances at its h_eff: the gap-free coefficients from the table when its radii
+// are its species' (always, for spheres made from the scene's diameters), else computed here
+// (the same numbers); at h_min (the touching pairs among them) the table's resistances there.
+struct PairResistances {
+  const double* species_radius;
+  std::size_t species_count;
+  const LubricationCoefficients* table;
+  const LubricationResistance* table_at_gap_min;
+  LubricationModel model;
+  double viscosity;
+
+  [[nodiscard]] LubricationResistance of(std::uint8_t s_i, std::uint8_t s_j, double a_i, double a_j, bool at_gap_min,
+                                         double effective_gap) const {
+    const bool tabled = tabled_pair(species_radius, species_count, s_i, s_j, a_i, a_j);
+    const std::size_t entry = s_i * species_count + s_j;
+    if (tabled && at_gap_min) return table_at_gap_min[entry];
+    if (tabled) return resistance_at(table[entry], effective_gap);
+    return lubrication_resistance(model, viscosity, a_i, a_j, effective_gap);
+  }
+};
 }  // namespace
 
 void LubricationForce::add_touching(const ParticleSystem& particles, const TouchingPairGeometry& pair, Vec3* force,
@@ -186,6 +208,10 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
                                  std::size_t end, Vec3* force, Vec3* torque,
                                  std::vector<LubricatedPair>& lubricated) const {
   const bool full = parameters_.model == LubricationModel::full;
+  if (full && context.part == PairPart::all) {
+    add_range_in_lanes(context, particles, begin, end, force, torque, lubricated);
+    return;
+  }
   const PairFrame frame = context.pair_frame();
   const Vec3* position = particles.position.data();
   const Vec3* velocity = particles.velocity.data();
@@ -195,10 +221,8 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
   const NeighbourPair* pairs = context.pairs.data();  // a local: see ContactForce::add_range
   const Vec3* angular_velocity = particles.angular_velocity.data();
   const std::uint8_t* species = particles.species.data();
-  const double* species_radius = species_radius_.data();
-  const LubricationCoefficients* table = coefficients_.data();
-  const LubricationResistance* table_at_gap_min = at_gap_min_.data();
-  const std::size_t species_count = species_radius_.size();
+  const PairResistances resistances{species_radius_.data(), species_radius_.size(), coefficients_.data(),
+                                    at_gap_min_.data(), parameters_.model, parameters_.viscosity};
   for (std::size_t p = begin; p < end; ++p) {
     const NeighbourPair& pair = pairs[p];
     const double a_i = radius[pair.i];
@@ -235,27 +259,131 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
     const Vec3 v_ij = frame.relative_velocity(velocity[pair.i], velocity[pair.j], pair.image);
     const double approach = v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z();
 
-    // The pair's gap-free coefficients from the table when its radii are its species' (always,
-    // for spheres made from the scene's diameters), else computed here: the same numbers.
-    const std::uint8_t s_i = species[pair.i];
-    const std::uint8_t s_j = species[pair.j];
-    const bool tabled = tabled_pair(species_radius, species_count, s_i, s_j, a_i, a_j);
-    const std::size_t entry = s_i * species_count + s_j;
-    // At h_min (touching pairs among them) the resistances are the table's, as computed there.
-    LubricationResistance resistance;
-    if (tabled && at_gap_min) {
-      resistance = table_at_gap_min[entry];
-    } else if (tabled) {
-      resistance = resistance_at(table[entry], effective_gap);
-    } else {
-      resistance = lubrication_resistance(parameters_.model, parameters_.viscosity, a_i, a_j, effective_gap);
-    }
+    const LubricationResistance resistance =
+        resistances.of(species[pair.i], species[pair.j], a_i, a_j, at_gap_min, effective_gap);
     const Vec3 force_on_i =
         add_pair_force(share, full, resistance, n, v_ij, approach, pair.i, pair.j, angular_velocity, force, torque);
 
     // "Touching" by the test ContactForce uses, so the records of the same pairs are annotated.
     lubricated.push_back({pair.i, pair.j, branch, force_on_i, is_touching});
   }
+}
+
+
+namespace {
+// The pairs of a batch as the records and the accumulation need them.
+struct BatchPair {
+  std::uint32_t i;
+  std::uint32_t j;
+  bool touching;
+};
+}  // namespace
+
+void LubricationForce::add_range_in_lanes(const ForceContext& context, const ParticleSystem& particles,
+                                          std::size_t begin, std::size_t end, Vec3* force, Vec3* torque,
+                                          std::vector<LubricatedPair>& lubricated) const {
+  // The whole `full` model in three passes over batches of pairs: the geometry and each pair's
+  // resistances in scalars (the pairs beyond h_max are dropped, the logarithm is libm's), the
+  // forces and torques in SIMD lanes (full_lubrication_kernel), and their sums into the
+  // spheres' in pair order, so each sphere's sum is added up in the order of the scalar loop.
+  const PairFrame frame = context.pair_frame();
+  const Vec3* position = particles.position.data();
+  const Vec3* velocity = particles.velocity.data();
+  const Vec3* angular_velocity = particles.angular_velocity.data();
+  const double* radius = particles.radius.data();
+  const double gap_max = parameters_.gap_max;
+  const double gap_min = parameters_.gap_min;
+  const NeighbourPair* pairs = context.pairs.data();
+  const std::uint8_t* species = particles.species.data();
+  const PairResistances resistances{species_radius_.data(), species_radius_.size(), coefficients_.data(),
+                                    at_gap_min_.data(), parameters_.model, parameters_.viscosity};
+  LubricationBatch batch;
+  std::array<BatchPair, pair_batch_size> batch_pairs;
+  std::size_t count = 0;
+  const auto flush = [&] {
+    // Finite inputs in the lanes past the last pair (they are computed and thrown away).
+    for (std::size_t k = count; k < pair_batch_size && k % 8 != 0; ++k) {
+      batch.distance[k] = 1.0;
+      for (double* lane : {batch.rx, batch.ry, batch.rz, batch.vx, batch.vy, batch.vz, batch.wix, batch.wiy, batch.wiz,
+                           batch.wjx, batch.wjy, batch.wjz, batch.normal, batch.shear, batch.pump_i, batch.pump_j,
+                           batch.rotation_i, batch.rotation_j, batch.rotation_ij}) {
+        lane[k] = 0.0;
+      }
+    }
+    full_lubrication_kernel(batch, count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const BatchPair& pair = batch_pairs[k];
+      Vec3& t_i = torque[pair.i];
+      t_i.x() += batch.tix[k];
+      t_i.y() += batch.tiy[k];
+      t_i.z() += batch.tiz[k];
+      Vec3& t_j = torque[pair.j];
+      t_j.x() += batch.tjx[k];
+      t_j.y() += batch.tjy[k];
+      t_j.z() += batch.tjz[k];
+      const double fx = batch.fx[k];
+      const double fy = batch.fy[k];
+      const double fz = batch.fz[k];
+      Vec3& f_i = force[pair.i];
+      f_i.x() += fx;
+      f_i.y() += fy;
+      f_i.z() += fz;
+      Vec3& f_j = force[pair.j];
+      f_j.x() -= fx;
+      f_j.y() -= fy;
+      f_j.z() -= fz;
+      lubricated.push_back(
+          {pair.i, pair.j, Vec3(batch.rx[k], batch.ry[k], batch.rz[k]), Vec3(fx, fy, fz), pair.touching});
+    }
+    count = 0;
+  };
+  for (std::size_t p = begin; p < end; ++p) {
+    const NeighbourPair& pair = pairs[p];
+    const double a_i = radius[pair.i];
+    const double a_j = radius[pair.j];
+    const double touching = a_i + a_j;
+    const double mean_radius = 0.5 * touching;
+    const double reach = touching + gap_max * mean_radius;
+    const Vec3 branch = frame.separation(position[pair.i], position[pair.j], pair.image);
+    const double rx = branch.x();
+    const double ry = branch.y();
+    const double rz = branch.z();
+    const double distance_sq = rx * rx + ry * ry + rz * rz;
+    if (distance_sq >= reach * reach) continue;  // h >= h_max: cut to zero, no shift
+    const double distance = std::sqrt(distance_sq);
+    const double regularised_gap = gap_min * mean_radius;
+    const bool at_gap_min = !(distance - touching > regularised_gap);
+    const double effective_gap = at_gap_min ? regularised_gap : distance - touching;
+    const LubricationResistance resistance =
+        resistances.of(species[pair.i], species[pair.j], a_i, a_j, at_gap_min, effective_gap);
+    const Vec3 v_ij = frame.relative_velocity(velocity[pair.i], velocity[pair.j], pair.image);
+    const Vec3& w_i = angular_velocity[pair.i];
+    const Vec3& w_j = angular_velocity[pair.j];
+    batch.rx[count] = rx;
+    batch.ry[count] = ry;
+    batch.rz[count] = rz;
+    batch.distance[count] = distance;
+    batch.vx[count] = v_ij.x();
+    batch.vy[count] = v_ij.y();
+    batch.vz[count] = v_ij.z();
+    batch.wix[count] = w_i.x();
+    batch.wiy[count] = w_i.y();
+    batch.wiz[count] = w_i.z();
+    batch.wjx[count] = w_j.x();
+    batch.wjy[count] = w_j.y();
+    batch.wjz[count] = w_j.z();
+    batch.normal[count] = resistance.normal();
+    batch.shear[count] = resistance.shear;
+    batch.pump_i[count] = resistance.pump_i;
+    batch.pump_j[count] = resistance.pump_j;
+    batch.rotation_i[count] = resistance.rotation_i;
+    batch.rotation_j[count] = resistance.rotation_j;
+    batch.rotation_ij[count] = resistance.rotation_ij;
+    // "Touching" by the test ContactForce uses, so the records of the same pairs are annotated.
+    batch_pairs[count] = {pair.i, pair.j, distance_sq < touching * touching};
+    if (++count == pair_batch_size) flush();
+  }
+  if (count > 0) flush();
 }
 
 std::vector<LubricatedPair> LubricationForce::pairs() const {

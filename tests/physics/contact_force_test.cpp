@@ -310,5 +310,82 @@ TEST(ContactForce, PrefetchingGivesBitwiseTheSameForcesTorquesAndSprings) {
   for (std::size_t k = 0; k < springs_a.size(); ++k) EXPECT_EQ(springs_a[k].stretch, springs_b[k].stretch) << k;
 }
 
+TEST(ContactForce, TheLanesGiveBitwiseTheScalarLoopsForcesTorquesSpringsAndStates) {
+  // 3000 random moving, spinning spheres, evaluated over four steps (the first without the
+  // slip, as a run's first evaluation; contacts forming and breaking in between) by the SIMD
+  // lanes and by the scalar loop: every force, torque, spring, normal force and contact state
+  // equal, for each friction law and dashpot the loop knows.
+  std::mt19937_64 engine(13);
+  std::vector<ParticleSeed> seeds;
+  for (std::uint64_t k = 0; k < 3000; ++k) {
+    const auto r = [&] { return testing::unit_random(engine); };
+    seeds.push_back({k, k % 2 ? 1.0 : 1.4, Vec3(16 * r(), 16 * r(), 16 * r()), Vec3(r() - 0.5, r() - 0.5, r() - 0.5),
+                     Vec3(r() - 0.5, r() - 0.5, r() - 0.5)});
+  }
+  const LeesEdwardsBox box(Vec3(16, 16, 16), 1.0, 2.9);
+  struct Case {
+    const char* name;
+    ContactParameters parameters;
+  };
+  std::vector<Case> cases;
+  ContactParameters base{stiffness, 10.0};
+  cases.push_back({"frictionless", base});
+  ContactParameters sliding = base;
+  sliding.friction = 0.05;  // most contacts on the cone
+  cases.push_back({"mu 0.05", sliding});
+  ContactParameters sticking = base;
+  sticking.friction = 10.0;
+  sticking.damping = 0.0;
+  sticking.damping_ratio = 0.3;  // a per-pair dashpot from the masses
+  cases.push_back({"mu 10, damping ratio", sticking});
+  ContactParameters critical = base;
+  critical.friction = 0.5;
+  critical.critical_load = 0.5 * stiffness;  // F_n of an overlap 0.5: a part of the contacts below F_CLM
+  cases.push_back({"CLM", critical});
+  ContactParameters reduced = critical;
+  reduced.cap = FrictionCap::reduced;
+  cases.push_back({"CLM, reduced cap", reduced});
+  for (const Case& test : cases) {
+    ContactForce scalar(test.parameters, ContactForce::default_prefetch_from_particles, ContactForce::Loop::scalar);
+    ContactForce lanes(test.parameters);
+    ParticleSystem a = make_particles(seeds, 1.0);
+    ParticleSystem b = a;
+    NeighbourList list(0.0, 0.3);
+    list.build(a.position, a.radius, box);
+    std::size_t states[3] = {0, 0, 0};
+    for (int step = 0; step < 4; ++step) {
+      ForceContext context{box, list.pairs(), 1e-2};
+      context.pair_generation = list.builds();
+      context.advance_history = step > 0;
+      a.clear_forces();
+      b.clear_forces();
+      scalar.add_forces(context, a);
+      lanes.add_forces(context, b);
+      ASSERT_EQ(a.force, b.force) << test.name << ", step " << step;
+      ASSERT_EQ(a.torque, b.torque) << test.name << ", step " << step;
+      const std::vector<Contact> expected = scalar.contacts(a);
+      const std::vector<Contact> actual = lanes.contacts(b);
+      ASSERT_EQ(expected.size(), actual.size()) << test.name;
+      for (std::size_t k = 0; k < expected.size(); ++k) {
+        ASSERT_EQ(expected[k].i, actual[k].i);
+        ASSERT_EQ(expected[k].j, actual[k].j);
+        EXPECT_EQ(expected[k].normal_force, actual[k].normal_force) << test.name << " " << k;
+        EXPECT_EQ(expected[k].state, actual[k].state) << test.name << " " << k;
+        EXPECT_EQ(expected[k].tangential_stretch, actual[k].tangential_stretch) << test.name << " " << k;
+        ++states[static_cast<int>(expected[k].state)];
+      }
+      for (std::size_t k = 0; k < a.size(); ++k) a.position[k] += 0.02 * a.velocity[k];
+      b.position = a.position;
+    }
+    if (test.parameters.friction > 0.0) {
+      const auto count = [&](ContactState state) { return states[static_cast<int>(state)]; };
+      EXPECT_GT(count(ContactState::sliding) + count(ContactState::sticking), 100u) << test.name;
+      if (test.parameters.critical_load > 0.0) {
+        EXPECT_GT(count(ContactState::frictionless), 100u) << test.name;
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace thicket::physics

@@ -361,6 +361,64 @@ TEST(LubricationForce, TheFullModelsKernelGivesBitwiseItsEigenForm) {
   EXPECT_GT(beyond_gap_min, 100);  // most trials compute the logarithm, not the h_min table
 }
 
+TEST(LubricationForce, ManyPairsInLanesSumToBitwiseTheEigenFormAddedInPairOrder) {
+  // 140 random unequal spheres in a sheared box, every pair within reach (and some beyond it)
+  // listed: the loop's batches of 64 pairs in SIMD lanes, the last one part-filled, add up to
+  // each sphere's force and torque exactly what the Eigen form gives added pair by pair.
+  const LeesEdwardsBox box(Vec3(5, 5, 5), 1.0, 1.7);
+  const LubricationParameters parameters{LubricationModel::full, 1.3, 1e-2, 0.1};
+  std::mt19937_64 engine(12);
+  const auto random_vector = [&] {
+    return Vec3(testing::unit_random(engine) - 0.5, testing::unit_random(engine) - 0.5,
+                testing::unit_random(engine) - 0.5);
+  };
+  std::vector<ParticleSeed> seeds;
+  for (std::uint64_t k = 0; k < 140; ++k) {
+    const Vec3 x(5 * testing::unit_random(engine), 5 * testing::unit_random(engine), 5 * testing::unit_random(engine));
+    seeds.push_back(sphere(k, k % 2 == 0 ? 1.0 : 1.4, x, random_vector(), random_vector()));
+  }
+  ParticleSystem particles = make_particles(seeds, 1.0);
+  std::vector<NeighbourPair> pairs;
+  for (std::uint32_t i = 0; i < particles.size(); ++i) {
+    for (std::uint32_t j = i + 1; j < particles.size(); ++j) {
+      const MinimumImage separation = box.minimum_image(particles.position[i], particles.position[j]);
+      const double touching = particles.radius[i] + particles.radius[j];
+      if (separation.branch.norm() > touching * 1.1) continue;
+      NeighbourPair pair{i, j};
+      for (std::size_t c = 0; c < 3; ++c) pair.image[c] = static_cast<std::int8_t>(separation.image[c]);
+      pairs.push_back(pair);
+    }
+  }
+  ASSERT_GT(pairs.size(), 200u);
+  const ForceContext context{box, pairs, 1e-5};
+  std::vector<Vec3> force(particles.size(), Vec3::Zero());
+  std::vector<Vec3> torque(particles.size(), Vec3::Zero());
+  std::size_t within_reach = 0;
+  for (const NeighbourPair& pair : pairs) {
+    const double touching = particles.radius[pair.i] + particles.radius[pair.j];
+    const double reach = touching + parameters.gap_max * (0.5 * touching);
+    const Vec3 r = context.pair_frame().separation(particles.position[pair.i], particles.position[pair.j], pair.image);
+    if (r.x() * r.x() + r.y() * r.y() + r.z() * r.z() >= reach * reach) continue;
+    ++within_reach;
+    const PairResult result = eigen_form_of_the_full_model(parameters, particles, context.pair_frame(), pair);
+    torque[pair.i] += result.torque_i;
+    torque[pair.j] += result.torque_j;
+    force[pair.i] += result.force_i;
+    force[pair.j] -= result.force_i;
+  }
+  ASSERT_GT(within_reach, 130u);  // more than two batches
+  ASSERT_LT(within_reach, pairs.size());
+  LubricationForce term(parameters, 0.7);
+  term.add_forces(context, particles);
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(particles.force[k][c], force[k][c]) << k;
+      EXPECT_EQ(particles.torque[k][c], torque[k][c]) << k;
+    }
+  }
+  EXPECT_EQ(term.pairs().size(), within_reach);
+}
+
 TEST(LubricationForce, FullModelTermsOneByOneForEqualSpheres) {
   // Equal spheres (beta = 1), each motion alone, against the coefficients simplified by hand:
   // X = (27/20) pi eta a L, Y^A = pi eta a L, Y^B_11 = Y^B_21 = -pi eta a^2 L,

@@ -85,8 +85,12 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
   // forces): at 1e5-1e6 spheres those reads miss the caches and the prefetches double the
   // rate; at 1e3 they cost 8% (docs/benchmarks.md "Prefetching in the contact loop").
   static constexpr std::size_t default_prefetch_from_particles = 30000;
+  // Which loop evaluates the touching pairs: in SIMD lanes (contact_kernel, the default), or
+  // the scalar loop, which the lanes are tested against and which riders use (bitwise alike).
+  enum class Loop { lanes, scalar };
   explicit ContactForce(const ContactParameters& parameters,
-                        std::size_t prefetch_from_particles = default_prefetch_from_particles);
+                        std::size_t prefetch_from_particles = default_prefetch_from_particles,
+                        Loop loop = Loop::lanes);
 
   [[nodiscard]] std::string_view name() const override { return "contact"; }
   [[nodiscard]] std::optional<double> pair_reach() const override { return 0.0; }
@@ -133,6 +137,12 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
   void add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin, std::size_t end,
                  Vec3* force, Vec3* torque, std::vector<TouchingPair>& touching, std::optional<std::size_t>& deepest,
                  int thread);
+  // The same with the touching pairs' forces and friction in SIMD lanes (contact_kernel), in
+  // batches, each pair's results then added in pair order: the same bits. Not with riders.
+  template <bool prefetch>
+  void add_range_in_lanes(const ForceContext& context, const ParticleSystem& particles, std::size_t begin,
+                          std::size_t end, Vec3* force, Vec3* torque, std::vector<TouchingPair>& touching,
+                          std::optional<std::size_t>& deepest);
   // Steps (1)-(4) of the tangential spring of the contact in slot `slot` (pair i, j), adding
   // its torques; returns the tangential force on i and sets the contact's state.
   Vec3 apply_friction(const ForceContext& context, const ParticleSystem& particles, std::size_t slot,
@@ -151,6 +161,7 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
   ContactParameters parameters_;
   double tangential_stiffness_;  // k_t
   std::size_t prefetch_from_particles_;
+  Loop loop_;
   std::optional<StiffnessRuleSettings> rule_;
   // The contacts found by each thread at the last add_forces; thread order is pair order.
   std::vector<ThreadLocal<std::vector<TouchingPair>>> contacts_;
