@@ -138,14 +138,15 @@ void ContactForce::add_forces(const ForceContext& context, ParticleSystem& parti
   for (auto& deepest : deepest_) deepest.value.reset();
   for (TouchingPairRider* rider : context.riders) rider->begin_touching(context, particles, threads);
   const bool prefetch = particles.size() >= prefetch_from_particles_;
-  // The riders' terms are called per touching pair from the scalar loop (multiple time steps).
-  const bool in_lanes = loop_ == Loop::lanes && context.riders.empty();
+  const bool in_lanes = loop_ == Loop::lanes;
   for_pair_ranges(context, particles, [&](int thread, std::size_t begin, std::size_t end, Vec3* force, Vec3* torque) {
     const auto t = static_cast<std::size_t>(thread);
     if (in_lanes && prefetch) {
-      add_range_in_lanes<true>(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value);
+      add_range_in_lanes<true>(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value,
+                               thread);
     } else if (in_lanes) {
-      add_range_in_lanes<false>(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value);
+      add_range_in_lanes<false>(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value,
+                                thread);
     } else if (prefetch) {
       add_range<true>(context, particles, begin, end, force, torque, contacts_[t].value, deepest_[t].value, thread);
     } else {
@@ -248,7 +249,8 @@ void ContactForce::add_range(const ForceContext& context, const ParticleSystem& 
 template <bool prefetch>
 void ContactForce::add_range_in_lanes(const ForceContext& context, const ParticleSystem& particles,
                                       std::size_t begin, std::size_t end, Vec3* force, Vec3* torque,
-                                      std::vector<TouchingPair>& touching, std::optional<std::size_t>& deepest) {
+                                      std::vector<TouchingPair>& touching, std::optional<std::size_t>& deepest,
+                                      int thread) {
   // Three passes over batches of touching pairs: the screening, the springs of the pairs that
   // stopped touching and the gathering of the touching ones in scalars; their forces, friction
   // and new springs in SIMD lanes; their sums into the spheres, records and springs in pair
@@ -333,6 +335,15 @@ void ContactForce::add_range_in_lanes(const ForceContext& context, const Particl
       f_j.x() -= batch.fx[k];
       f_j.y() -= batch.fy[k];
       f_j.z() -= batch.fz[k];
+      if (!context.riders.empty()) {
+        // The riders' terms (multiple time steps) after the pair's contact force, as in the
+        // scalar loop, with its n as the lanes computed it (the same operations).
+        const double inverse = 1.0 / batch.distance[k];
+        const Vec3 n(batch.rx[k] * inverse, batch.ry[k] * inverse, batch.rz[k] * inverse);
+        const TouchingPairGeometry geometry{pair.i, pair.j, Vec3(batch.rx[k], batch.ry[k], batch.rz[k]), n,
+                                            Vec3(batch.vx[k], batch.vy[k], batch.vz[k])};
+        for (TouchingPairRider* rider : context.riders) rider->add_touching(particles, geometry, force, torque, thread);
+      }
       const double overlap = batch.touching[k] - batch.distance[k];
       const double fraction = overlap / (2.0 * std::min(batch.a_i[k], batch.a_j[k]));
       if (fraction > deepest_fraction) {

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "test_systems.hpp"
+#include "thicket/physics/lubrication_force.hpp"
 
 namespace thicket::physics {
 namespace {
@@ -314,7 +315,8 @@ TEST(ContactForce, TheLanesGiveBitwiseTheScalarLoopsForcesTorquesSpringsAndState
   // 3000 random moving, spinning spheres, evaluated over four steps (the first without the
   // slip, as a run's first evaluation; contacts forming and breaking in between) by the SIMD
   // lanes and by the scalar loop: every force, torque, spring, normal force and contact state
-  // equal, for each friction law and dashpot the loop knows.
+  // equal, for each friction law and dashpot the loop knows, and with a rider's force on the
+  // touching pairs (the lubrication's, as multiple time steps put it in the contact loop).
   std::mt19937_64 engine(13);
   std::vector<ParticleSeed> seeds;
   for (std::uint64_t k = 0; k < 3000; ++k) {
@@ -345,43 +347,60 @@ TEST(ContactForce, TheLanesGiveBitwiseTheScalarLoopsForcesTorquesSpringsAndState
   ContactParameters reduced = critical;
   reduced.cap = FrictionCap::reduced;
   cases.push_back({"CLM, reduced cap", reduced});
-  for (const Case& test : cases) {
-    ContactForce scalar(test.parameters, ContactForce::default_prefetch_from_particles, ContactForce::Loop::scalar);
-    ContactForce lanes(test.parameters);
-    ParticleSystem a = make_particles(seeds, 1.0);
-    ParticleSystem b = a;
-    NeighbourList list(0.0, 0.3);
-    list.build(a.position, a.radius, box);
-    std::size_t states[3] = {0, 0, 0};
-    for (int step = 0; step < 4; ++step) {
-      ForceContext context{box, list.pairs(), 1e-2};
-      context.pair_generation = list.builds();
-      context.advance_history = step > 0;
-      a.clear_forces();
-      b.clear_forces();
-      scalar.add_forces(context, a);
-      lanes.add_forces(context, b);
-      ASSERT_EQ(a.force, b.force) << test.name << ", step " << step;
-      ASSERT_EQ(a.torque, b.torque) << test.name << ", step " << step;
-      const std::vector<Contact> expected = scalar.contacts(a);
-      const std::vector<Contact> actual = lanes.contacts(b);
-      ASSERT_EQ(expected.size(), actual.size()) << test.name;
-      for (std::size_t k = 0; k < expected.size(); ++k) {
-        ASSERT_EQ(expected[k].i, actual[k].i);
-        ASSERT_EQ(expected[k].j, actual[k].j);
-        EXPECT_EQ(expected[k].normal_force, actual[k].normal_force) << test.name << " " << k;
-        EXPECT_EQ(expected[k].state, actual[k].state) << test.name << " " << k;
-        EXPECT_EQ(expected[k].tangential_stretch, actual[k].tangential_stretch) << test.name << " " << k;
-        ++states[static_cast<int>(expected[k].state)];
+  for (const bool with_rider : {false, true}) {
+    for (const Case& test : cases) {
+      if (with_rider && test.parameters.critical_load > 0.0) continue;
+      ContactForce scalar(test.parameters, ContactForce::default_prefetch_from_particles, ContactForce::Loop::scalar);
+      ContactForce lanes(test.parameters);
+      // A rider (multiple time steps: the touching pairs' normal lubrication in the contact loop).
+      LubricationForce rider_a(LubricationParameters{LubricationModel::full, 1.0, 1e-2, 0.1}, 0.7);
+      LubricationForce rider_b(LubricationParameters{LubricationModel::full, 1.0, 1e-2, 0.1}, 0.7);
+      TouchingPairRider* const riders_a[] = {&rider_a};
+      TouchingPairRider* const riders_b[] = {&rider_b};
+      ParticleSystem a = make_particles(seeds, 1.0);
+      ParticleSystem b = a;
+      NeighbourList list(0.0, 0.3);
+      list.build(a.position, a.radius, box);
+      std::size_t states[3] = {0, 0, 0};
+      for (int step = 0; step < 4; ++step) {
+        ForceContext context{box, list.pairs(), 1e-2};
+        context.pair_generation = list.builds();
+        context.advance_history = step > 0;
+        a.clear_forces();
+        b.clear_forces();
+        if (with_rider) context.riders = riders_a;
+        scalar.add_forces(context, a);
+        if (with_rider) context.riders = riders_b;
+        lanes.add_forces(context, b);
+        ASSERT_EQ(a.force, b.force) << test.name << ", step " << step << (with_rider ? ", with a rider" : "");
+        ASSERT_EQ(a.torque, b.torque) << test.name << ", step " << step;
+        const std::vector<Contact> expected = scalar.contacts(a);
+        const std::vector<Contact> actual = lanes.contacts(b);
+        ASSERT_EQ(expected.size(), actual.size()) << test.name;
+        for (std::size_t k = 0; k < expected.size(); ++k) {
+          ASSERT_EQ(expected[k].i, actual[k].i);
+          ASSERT_EQ(expected[k].j, actual[k].j);
+          EXPECT_EQ(expected[k].normal_force, actual[k].normal_force) << test.name << " " << k;
+          EXPECT_EQ(expected[k].state, actual[k].state) << test.name << " " << k;
+          EXPECT_EQ(expected[k].tangential_stretch, actual[k].tangential_stretch) << test.name << " " << k;
+          ++states[static_cast<int>(expected[k].state)];
+        }
+        for (std::size_t k = 0; k < a.size(); ++k) a.position[k] += 0.02 * a.velocity[k];
+        b.position = a.position;
       }
-      for (std::size_t k = 0; k < a.size(); ++k) a.position[k] += 0.02 * a.velocity[k];
-      b.position = a.position;
-    }
-    if (test.parameters.friction > 0.0) {
-      const auto count = [&](ContactState state) { return states[static_cast<int>(state)]; };
-      EXPECT_GT(count(ContactState::sliding) + count(ContactState::sticking), 100u) << test.name;
-      if (test.parameters.critical_load > 0.0) {
-        EXPECT_GT(count(ContactState::frictionless), 100u) << test.name;
+      if (test.parameters.friction > 0.0) {
+        const auto count = [&](ContactState state) { return states[static_cast<int>(state)]; };
+        EXPECT_GT(count(ContactState::sliding) + count(ContactState::sticking), 100u) << test.name;
+        if (test.parameters.critical_load > 0.0) {
+          EXPECT_GT(count(ContactState::frictionless), 100u) << test.name;
+        }
+      }
+      if (with_rider) {
+        const std::vector<LubricatedPair> expected = rider_a.pairs();
+        const std::vector<LubricatedPair> actual = rider_b.pairs();
+        ASSERT_GT(expected.size(), 1000u);
+        ASSERT_EQ(expected.size(), actual.size());
+        for (std::size_t k = 0; k < expected.size(); ++k) EXPECT_EQ(expected[k].force_on_i, actual[k].force_on_i);
       }
     }
   }

@@ -86,7 +86,7 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
   // rate; at 1e3 they cost 8% (docs/benchmarks.md "Prefetching in the contact loop").
   static constexpr std::size_t default_prefetch_from_particles = 30000;
   // Which loop evaluates the touching pairs: in SIMD lanes (contact_kernel, the default), or
-  // the scalar loop, which the lanes are tested against and which riders use (bitwise alike).
+  // the scalar loop, which the lanes are tested against (bitwise alike).
   enum class Loop { lanes, scalar };
   explicit ContactForce(const ContactParameters& parameters,
                         std::size_t prefetch_from_particles = default_prefetch_from_particles,
@@ -138,11 +138,11 @@ class ContactForce final : public ForceTerm, public AdjustableStiffness {
                  Vec3* force, Vec3* torque, std::vector<TouchingPair>& touching, std::optional<std::size_t>& deepest,
                  int thread);
   // The same with the touching pairs' forces and friction in SIMD lanes (contact_kernel), in
-  // batches, each pair's results then added in pair order: the same bits. Not with riders.
+  // batches, each pair's results (and the riders' terms) then added in pair order: the same bits.
   template <bool prefetch>
   void add_range_in_lanes(const ForceContext& context, const ParticleSystem& particles, std::size_t begin,
                           std::size_t end, Vec3* force, Vec3* torque, std::vector<TouchingPair>& touching,
-                          std::optional<std::size_t>& deepest);
+                          std::optional<std::size_t>& deepest, int thread);
   // Steps (1)-(4) of the tangential spring of the contact in slot `slot` (pair i, j), adding
   // its torques; returns the tangential force on i and sets the contact's state.
   Vec3 apply_friction(const ForceContext& context, const ParticleSystem& particles, std::size_t slot,
