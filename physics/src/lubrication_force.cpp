@@ -208,7 +208,7 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
                                  std::size_t end, Vec3* force, Vec3* torque,
                                  std::vector<LubricatedPair>& lubricated) const {
   const bool full = parameters_.model == LubricationModel::full;
-  if (full && context.part == PairPart::all) {
+  if (context.part == PairPart::all) {
     add_range_in_lanes(context, particles, begin, end, force, torque, lubricated);
     return;
   }
@@ -282,10 +282,11 @@ struct BatchPair {
 void LubricationForce::add_range_in_lanes(const ForceContext& context, const ParticleSystem& particles,
                                           std::size_t begin, std::size_t end, Vec3* force, Vec3* torque,
                                           std::vector<LubricatedPair>& lubricated) const {
-  // The whole `full` model in three passes over batches of pairs: the geometry and each pair's
+  // The whole model in three passes over batches of pairs: the geometry and each pair's
   // resistances in scalars (the pairs beyond h_max are dropped, the logarithm is libm's), the
-  // forces and torques in SIMD lanes (full_lubrication_kernel), and their sums into the
-  // spheres' in pair order, so each sphere's sum is added up in the order of the scalar loop.
+  // forces (and torques) in SIMD lanes (full_ or normal_lubrication_kernel), and their sums into
+  // the spheres' in pair order, so each sphere's sum is added up in the order of the scalar loop.
+  const bool full = parameters_.model == LubricationModel::full;
   const PairFrame frame = context.pair_frame();
   const Vec3* position = particles.position.data();
   const Vec3* velocity = particles.velocity.data();
@@ -310,17 +311,23 @@ void LubricationForce::add_range_in_lanes(const ForceContext& context, const Par
         lane[k] = 0.0;
       }
     }
-    full_lubrication_kernel(batch, count);
+    if (full) {
+      full_lubrication_kernel(batch, count);
+    } else {
+      normal_lubrication_kernel(batch, count);
+    }
     for (std::size_t k = 0; k < count; ++k) {
       const BatchPair& pair = batch_pairs[k];
-      Vec3& t_i = torque[pair.i];
-      t_i.x() += batch.tix[k];
-      t_i.y() += batch.tiy[k];
-      t_i.z() += batch.tiz[k];
-      Vec3& t_j = torque[pair.j];
-      t_j.x() += batch.tjx[k];
-      t_j.y() += batch.tjy[k];
-      t_j.z() += batch.tjz[k];
+      if (full) {
+        Vec3& t_i = torque[pair.i];
+        t_i.x() += batch.tix[k];
+        t_i.y() += batch.tiy[k];
+        t_i.z() += batch.tiz[k];
+        Vec3& t_j = torque[pair.j];
+        t_j.x() += batch.tjx[k];
+        t_j.y() += batch.tjy[k];
+        t_j.z() += batch.tjz[k];
+      }
       const double fx = batch.fx[k];
       const double fy = batch.fy[k];
       const double fz = batch.fz[k];
@@ -357,8 +364,6 @@ void LubricationForce::add_range_in_lanes(const ForceContext& context, const Par
     const LubricationResistance resistance =
         resistances.of(species[pair.i], species[pair.j], a_i, a_j, at_gap_min, effective_gap);
     const Vec3 v_ij = frame.relative_velocity(velocity[pair.i], velocity[pair.j], pair.image);
-    const Vec3& w_i = angular_velocity[pair.i];
-    const Vec3& w_j = angular_velocity[pair.j];
     batch.rx[count] = rx;
     batch.ry[count] = ry;
     batch.rz[count] = rz;
@@ -366,19 +371,25 @@ void LubricationForce::add_range_in_lanes(const ForceContext& context, const Par
     batch.vx[count] = v_ij.x();
     batch.vy[count] = v_ij.y();
     batch.vz[count] = v_ij.z();
-    batch.wix[count] = w_i.x();
-    batch.wiy[count] = w_i.y();
-    batch.wiz[count] = w_i.z();
-    batch.wjx[count] = w_j.x();
-    batch.wjy[count] = w_j.y();
-    batch.wjz[count] = w_j.z();
-    batch.normal[count] = resistance.normal();
-    batch.shear[count] = resistance.shear;
-    batch.pump_i[count] = resistance.pump_i;
-    batch.pump_j[count] = resistance.pump_j;
-    batch.rotation_i[count] = resistance.rotation_i;
-    batch.rotation_j[count] = resistance.rotation_j;
-    batch.rotation_ij[count] = resistance.rotation_ij;
+    if (full) {
+      const Vec3& w_i = angular_velocity[pair.i];
+      const Vec3& w_j = angular_velocity[pair.j];
+      batch.wix[count] = w_i.x();
+      batch.wiy[count] = w_i.y();
+      batch.wiz[count] = w_i.z();
+      batch.wjx[count] = w_j.x();
+      batch.wjy[count] = w_j.y();
+      batch.wjz[count] = w_j.z();
+      batch.normal[count] = resistance.normal();
+      batch.shear[count] = resistance.shear;
+      batch.pump_i[count] = resistance.pump_i;
+      batch.pump_j[count] = resistance.pump_j;
+      batch.rotation_i[count] = resistance.rotation_i;
+      batch.rotation_j[count] = resistance.rotation_j;
+      batch.rotation_ij[count] = resistance.rotation_ij;
+    } else {
+      batch.normal[count] = resistance.squeeze;  // the `normal` model: S alone
+    }
     // "Touching" by the test ContactForce uses, so the records of the same pairs are annotated.
     batch_pairs[count] = {pair.i, pair.j, distance_sq < touching * touching};
     if (++count == pair_batch_size) flush();

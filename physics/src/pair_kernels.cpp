@@ -1,4 +1,4 @@
-// The pair kernels in SIMD lanes (the `full` lubrication's forces and torques, the contacts'
+// The pair kernels in SIMD lanes (the lubrication's forces and torques, the contacts'
 // with their friction), compiled once per instruction set by Highway's foreach_target (this
 // file is included again for each) and dispatched at run time to the widest one the CPU has. No MulAdd (and -ffp-contract=off): a fused multiply-add would round
 // once where the scalar form rounds twice, and the runs would depend on the CPU.
@@ -76,6 +76,24 @@ void FullLubricationKernel(LubricationBatch& b, std::size_t count) {
     };
     torque(pump_i, hn::Load(d, b.rotation_i + k), wix, wiy, wiz, wjx, wjy, wjz, b.tix + k, b.tiy + k, b.tiz + k);
     torque(pump_j, hn::Load(d, b.rotation_j + k), wjx, wjy, wjz, wix, wiy, wiz, b.tjx + k, b.tjy + k, b.tjz + k);
+  }
+}
+
+void NormalLubricationKernel(LubricationBatch& b, std::size_t count) {
+  const hn::ScalableTag<double> d;
+  const std::size_t lanes = hn::Lanes(d);
+  for (std::size_t k = 0; k < count; k += lanes) {
+    const auto inverse = hn::Div(hn::Set(d, 1.0), hn::Load(d, b.distance + k));
+    const auto nx = hn::Mul(hn::Load(d, b.rx + k), inverse);
+    const auto ny = hn::Mul(hn::Load(d, b.ry + k), inverse);
+    const auto nz = hn::Mul(hn::Load(d, b.rz + k), inverse);
+    const auto approach = hn::Add(hn::Add(hn::Mul(hn::Load(d, b.vx + k), nx), hn::Mul(hn::Load(d, b.vy + k), ny)),
+                                  hn::Mul(hn::Load(d, b.vz + k), nz));
+    // -(S (v_ij . n)) n
+    const auto minus_normal = hn::Neg(hn::Mul(hn::Load(d, b.normal + k), approach));
+    hn::Store(hn::Mul(minus_normal, nx), d, b.fx + k);
+    hn::Store(hn::Mul(minus_normal, ny), d, b.fy + k);
+    hn::Store(hn::Mul(minus_normal, nz), d, b.fz + k);
   }
 }
 
@@ -190,17 +208,17 @@ std::vector<PairKernelsTarget> runnable_targets() {
                     __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
   std::vector<PairKernelsTarget> targets;
 #if HWY_TARGETS & HWY_AVX3
-  if (avx3) targets.push_back({"AVX3", &N_AVX3::FullLubricationKernel, &N_AVX3::ContactKernel});
+  if (avx3) targets.push_back({"AVX3", &N_AVX3::FullLubricationKernel, &N_AVX3::NormalLubricationKernel, &N_AVX3::ContactKernel});
 #endif
 #if HWY_TARGETS & HWY_AVX2
-  if (avx2) targets.push_back({"AVX2", &N_AVX2::FullLubricationKernel, &N_AVX2::ContactKernel});
+  if (avx2) targets.push_back({"AVX2", &N_AVX2::FullLubricationKernel, &N_AVX2::NormalLubricationKernel, &N_AVX2::ContactKernel});
 #endif
 #if HWY_TARGETS & HWY_SSE4
-  if (sse4) targets.push_back({"SSE4", &N_SSE4::FullLubricationKernel, &N_SSE4::ContactKernel});
+  if (sse4) targets.push_back({"SSE4", &N_SSE4::FullLubricationKernel, &N_SSE4::NormalLubricationKernel, &N_SSE4::ContactKernel});
 #endif
   // The compiler's baseline (no flags: Highway's portable scalar target), always runnable.
   targets.push_back({hwy::TargetName(HWY_STATIC_TARGET), &HWY_STATIC_DISPATCH(FullLubricationKernel),
-                     &HWY_STATIC_DISPATCH(ContactKernel)});
+                     &HWY_STATIC_DISPATCH(NormalLubricationKernel), &HWY_STATIC_DISPATCH(ContactKernel)});
   (void)avx3;
   (void)avx2;
   (void)sse4;
@@ -215,6 +233,10 @@ const PairKernelsTarget& chosen_target() {
 
 void full_lubrication_kernel(LubricationBatch& batch, std::size_t count) {
   chosen_target().full_lubrication(batch, count);
+}
+
+void normal_lubrication_kernel(LubricationBatch& batch, std::size_t count) {
+  chosen_target().normal_lubrication(batch, count);
 }
 
 void contact_kernel(const ContactLaw& law, ContactBatch& batch, std::size_t count) {

@@ -30,7 +30,7 @@ LubricationBatch random_batch(std::size_t count, std::uint64_t seed) {
   return batch;
 }
 
-TEST(FullLubricationKernel, EveryTargetThisCpuRunsGivesTheSameBits) {
+TEST(LubricationKernels, EveryTargetThisCpuRunsGivesTheSameBits) {
   // The runs must not depend on the CPU they run on: the widest target (dispatched to) and
   // every narrower one, down to the compiler's baseline, give every output bitwise alike, for a
   // full batch and for one whose last lanes are padding.
@@ -41,7 +41,17 @@ TEST(FullLubricationKernel, EveryTargetThisCpuRunsGivesTheSameBits) {
     const LubricationBatch input = random_batch(count, 3 + count);
     LubricationBatch reference = input;
     kernels.back().full_lubrication(reference, count);
+    LubricationBatch normal_reference = input;
+    kernels.back().normal_lubrication(normal_reference, count);
     for (const PairKernelsTarget& kernel : kernels) {
+      LubricationBatch normal = input;
+      kernel.normal_lubrication(normal, count);
+      for (std::size_t k = 0; k < count; ++k) {
+        for (const auto member : {&LubricationBatch::fx, &LubricationBatch::fy, &LubricationBatch::fz}) {
+          ASSERT_EQ((normal.*member)[k], (normal_reference.*member)[k])
+              << "normal model, " << kernel.target << ", lane " << k << " of " << count;
+        }
+      }
       LubricationBatch batch = input;
       kernel.full_lubrication(batch, count);
       for (std::size_t k = 0; k < count; ++k) {
@@ -112,7 +122,7 @@ TEST(ContactKernel, EveryTargetThisCpuRunsGivesTheSameBits) {
   EXPECT_GT(states[2], 5);  // sliding
 }
 
-TEST(FullLubricationKernel, ALaneIsTheScalarFormulasOfItsPair) {
+TEST(LubricationKernels, AFullModelLaneIsTheScalarFormulasOfItsPair) {
   // One lane by hand: a pair along z at rest but for a closing speed, and one spin, in the
   // operations' order: F = -(S + X)(v.n) n + ..., T_i = -Y^B_11 (v x n) - (I - nn).(Y^C_11 w_i).
   LubricationBatch batch = random_batch(0, 1);

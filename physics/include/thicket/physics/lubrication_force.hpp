@@ -76,8 +76,8 @@ class LubricationForce final : public ForceTerm, public TouchingPairRider {
   // Pairs [begin, end): one thread's share, adding into `force` and `torque`.
   void add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin, std::size_t end,
                  Vec3* force, Vec3* torque, std::vector<LubricatedPair>& lubricated) const;
-  // The same for the whole `full` model (one evaluation of every part), its forces and torques
-  // in SIMD lanes: the same bits.
+  // The same for the whole model (one evaluation of every part), its forces (and torques) in
+  // SIMD lanes: the same bits.
   void add_range_in_lanes(const ForceContext& context, const ParticleSystem& particles, std::size_t begin,
                           std::size_t end, Vec3* force, Vec3* torque, std::vector<LubricatedPair>& lubricated) const;
   // Every pair of the last evaluation of each part, in pair order within a part.

@@ -60,6 +60,8 @@ inline constexpr double contact_state_sliding = 2.0;
 // Fill the outputs of pairs [0, count) (count <= pair_batch_size; the lanes up to the next
 // multiple of 8 are computed too and must hold finite inputs).
 void full_lubrication_kernel(LubricationBatch& batch, std::size_t count);
+// The `normal` model: F = -S (v_ij . n) n from `normal` = S, into fx, fy, fz only.
+void normal_lubrication_kernel(LubricationBatch& batch, std::size_t count);
 void contact_kernel(const ContactLaw& law, ContactBatch& batch, std::size_t count);
 
 // The instruction set the kernels run on here (e.g. "AVX3" for AVX-512, "AVX2").
@@ -70,6 +72,7 @@ const char* pair_kernels_target();
 struct PairKernelsTarget {
   const char* target;
   void (*full_lubrication)(LubricationBatch& batch, std::size_t count);
+  void (*normal_lubrication)(LubricationBatch& batch, std::size_t count);
   void (*contact)(const ContactLaw& law, ContactBatch& batch, std::size_t count);
 };
 std::vector<PairKernelsTarget> runnable_pair_kernels();
