@@ -1,7 +1,8 @@
-// The pair kernels in SIMD lanes (the lubrication's forces and torques, the contacts'
-// with their friction), compiled once per instruction set by Highway's foreach_target (this
-// file is included again for each) and dispatched at run time to the widest one the CPU has. No MulAdd (and -ffp-contract=off): a fused multiply-add would round
-// once where the scalar form rounds twice, and the runs would depend on the CPU.
+// The pair kernels in SIMD lanes (the lubrication's forces and torques, the contacts' with
+// their friction), compiled once per instruction set by Highway's foreach_target (this file is
+// included again for each) and dispatched at run time to the widest one the CPU has. No MulAdd
+// (and -ffp-contract=off): a fused multiply-add would round once where the scalar form rounds
+// twice, and the runs would depend on the CPU.
 //
 // Only Highway's headers are used. The dispatch is this file's own, from the CPU's feature bits
 // (__builtin_cpu_supports), not libhwy.so's: that library's start-up code stops valgrind 3.19
