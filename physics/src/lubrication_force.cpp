@@ -208,7 +208,7 @@ void LubricationForce::add_range(const ForceContext& context, const ParticleSyst
                                  std::size_t end, Vec3* force, Vec3* torque,
                                  std::vector<LubricatedPair>& lubricated) const {
   const bool full = parameters_.model == LubricationModel::full;
-  if (context.part == PairPart::all) {
+  if (context.part != PairPart::touching) {
     add_range_in_lanes(context, particles, begin, end, force, torque, lubricated);
     return;
   }
@@ -282,7 +282,7 @@ struct BatchPair {
 void LubricationForce::add_range_in_lanes(const ForceContext& context, const ParticleSystem& particles,
                                           std::size_t begin, std::size_t end, Vec3* force, Vec3* torque,
                                           std::vector<LubricatedPair>& lubricated) const {
-  // The whole model in three passes over batches of pairs: the geometry and each pair's
+  // The whole model, or its part apart, in three passes over batches of pairs: the geometry and each pair's
   // resistances in scalars (the pairs beyond h_max are dropped, the logarithm is libm's), the
   // forces (and torques) in SIMD lanes (full_ or normal_lubrication_kernel), and their sums into
   // the spheres' in pair order, so each sphere's sum is added up in the order of the scalar loop.
@@ -307,7 +307,7 @@ void LubricationForce::add_range_in_lanes(const ForceContext& context, const Par
       batch.distance[k] = 1.0;
       for (double* lane : {batch.rx, batch.ry, batch.rz, batch.vx, batch.vy, batch.vz, batch.wix, batch.wiy, batch.wiz,
                            batch.wjx, batch.wjy, batch.wjz, batch.normal, batch.shear, batch.pump_i, batch.pump_j,
-                           batch.rotation_i, batch.rotation_j, batch.rotation_ij}) {
+                           batch.rotation_i, batch.rotation_j, batch.rotation_ij, batch.whole}) {
         lane[k] = 0.0;
       }
     }
@@ -357,6 +357,11 @@ void LubricationForce::add_range_in_lanes(const ForceContext& context, const Par
     const double rz = branch.z();
     const double distance_sq = rx * rx + ry * ry + rz * rz;
     if (distance_sq >= reach * reach) continue;  // h >= h_max: cut to zero, no shift
+    const bool is_touching = distance_sq < touching * touching;  // as ContactForce decides it
+    // The part `apart` (multiple time steps) leaves the touching pairs' normal resistance to the
+    // substeps: their rest in the `full` model, nothing of them in `normal`.
+    const bool whole = !(context.part == PairPart::apart && is_touching);
+    if (!whole && !full) continue;
     const double distance = std::sqrt(distance_sq);
     const double regularised_gap = gap_min * mean_radius;
     const bool at_gap_min = !(distance - touching > regularised_gap);
@@ -390,8 +395,9 @@ void LubricationForce::add_range_in_lanes(const ForceContext& context, const Par
     } else {
       batch.normal[count] = resistance.squeeze;  // the `normal` model: S alone
     }
+    batch.whole[count] = whole ? 1.0 : 0.0;
     // "Touching" by the test ContactForce uses, so the records of the same pairs are annotated.
-    batch_pairs[count] = {pair.i, pair.j, distance_sq < touching * touching};
+    batch_pairs[count] = {pair.i, pair.j, is_touching};
     if (++count == pair_batch_size) flush();
   }
   if (count > 0) flush();

@@ -55,9 +55,12 @@ void FullLubricationKernel(LubricationBatch& b, std::size_t count) {
     const auto term = [&](auto t, auto ci, auto cj) {
       return hn::Add(hn::Add(hn::Mul(shear, t), hn::Mul(pump_i, ci)), hn::Mul(pump_j, cj));
     };
-    hn::Store(hn::Add(hn::Mul(magnitude, nx), term(tx, cross(wiy, wiz, ny, nz), cross(wjy, wjz, ny, nz))), d, b.fx + k);
-    hn::Store(hn::Add(hn::Mul(magnitude, ny), term(ty, cross(wiz, wix, nz, nx), cross(wjz, wjx, nz, nx))), d, b.fy + k);
-    hn::Store(hn::Add(hn::Mul(magnitude, nz), term(tz, cross(wix, wiy, nx, ny), cross(wjx, wjy, nx, ny))), d, b.fz + k);
+    // Without the normal resistance's part (b.whole 0) the scalar form starts from +0.
+    const auto whole = hn::Gt(hn::Load(d, b.whole + k), hn::Zero(d));
+    const auto normal_part = [&](auto n) { return hn::IfThenElseZero(whole, hn::Mul(magnitude, n)); };
+    hn::Store(hn::Add(normal_part(nx), term(tx, cross(wiy, wiz, ny, nz), cross(wjy, wjz, ny, nz))), d, b.fx + k);
+    hn::Store(hn::Add(normal_part(ny), term(ty, cross(wiz, wix, nz, nx), cross(wjz, wjx, nz, nx))), d, b.fy + k);
+    hn::Store(hn::Add(normal_part(nz), term(tz, cross(wix, wiy, nx, ny), cross(wjx, wjy, nx, ny))), d, b.fz + k);
     // T_i = -Y^B_11 (v_ij x n) - (I - nn).(Y^C_11 omega_i + Y^C_12 omega_j); T_j the same with
     // i <-> j (Y^B_21, Y^C_11 seen from j).
     const auto sx = cross(vy, vz, ny, nz);

@@ -282,8 +282,10 @@ TEST(LubricationForce, TheSizesTableGivesBitwiseThePairsOwnResistances) {
 // The full model's pair force and torques as the force loop wrote them in Eigen until
 // 2026-12-18, each term one Eigen expression: the loop's scalar kernel (and any later rewrite of
 // it) must give the same bits, so that a scene runs bitwise as before.
+// `rest`: all of it but the normal resistance's part (multiple time steps' part apart, for a
+// touching pair).
 PairResult eigen_form_of_the_full_model(const LubricationParameters& parameters, const ParticleSystem& particles,
-                                        const PairFrame& frame, const NeighbourPair& pair) {
+                                        const PairFrame& frame, const NeighbourPair& pair, bool rest = false) {
   const double a_i = particles.radius[pair.i];
   const double a_j = particles.radius[pair.j];
   const double touching = a_i + a_j;
@@ -299,7 +301,7 @@ PairResult eigen_form_of_the_full_model(const LubricationParameters& parameters,
   const double approach = v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z();
   const Vec3& omega_i = particles.angular_velocity[pair.i];
   const Vec3& omega_j = particles.angular_velocity[pair.j];
-  Vec3 force_on_i = Vec3(-resistance.normal() * approach * n);
+  Vec3 force_on_i = rest ? Vec3(Vec3::Zero()) : Vec3(-resistance.normal() * approach * n);
   const Vec3 tangential_velocity = v_ij - approach * n;
   force_on_i += -resistance.shear * tangential_velocity + resistance.pump_i * omega_i.cross(n) +
                 resistance.pump_j * omega_j.cross(n);
@@ -387,63 +389,71 @@ TEST(LubricationForce, ManyPairsInLanesSumToBitwiseTheEigenFormAddedInPairOrder)
   // 140 random unequal spheres in a sheared box, every pair within reach (and some beyond it)
   // listed: the loop's batches of 64 pairs in SIMD lanes, the last one part-filled, add up to
   // each sphere's force and torque exactly what the Eigen form (the `full` model) or the scalar
-  // form (`normal`) gives added pair by pair.
+  // form (`normal`) gives added pair by pair, for the whole model and for multiple time steps'
+  // part apart (the touching pairs without their normal resistance).
   const LeesEdwardsBox box(Vec3(5, 5, 5), 1.0, 1.7);
   for (const LubricationModel model : {LubricationModel::full, LubricationModel::normal}) {
-    const LubricationParameters parameters{model, 1.3, 1e-2, 0.1};
-    std::mt19937_64 engine(12);
-    const auto random_vector = [&] {
-      return Vec3(testing::unit_random(engine) - 0.5, testing::unit_random(engine) - 0.5,
-                  testing::unit_random(engine) - 0.5);
-    };
-    std::vector<ParticleSeed> seeds;
-    for (std::uint64_t k = 0; k < 140; ++k) {
-      const Vec3 x(5 * testing::unit_random(engine), 5 * testing::unit_random(engine), 5 * testing::unit_random(engine));
-      seeds.push_back(sphere(k, k % 2 == 0 ? 1.0 : 1.4, x, random_vector(), random_vector()));
-    }
-    ParticleSystem particles = make_particles(seeds, 1.0);
-    std::vector<NeighbourPair> pairs;
-    for (std::uint32_t i = 0; i < particles.size(); ++i) {
-      for (std::uint32_t j = i + 1; j < particles.size(); ++j) {
-        const MinimumImage separation = box.minimum_image(particles.position[i], particles.position[j]);
-        const double touching = particles.radius[i] + particles.radius[j];
-        if (separation.branch.norm() > touching * 1.1) continue;
-        NeighbourPair pair{i, j};
-        for (std::size_t c = 0; c < 3; ++c) pair.image[c] = static_cast<std::int8_t>(separation.image[c]);
-        pairs.push_back(pair);
+    for (const PairPart part : {PairPart::all, PairPart::apart}) {
+      const LubricationParameters parameters{model, 1.3, 1e-2, 0.1};
+      std::mt19937_64 engine(12);
+      const auto random_vector = [&] {
+        return Vec3(testing::unit_random(engine) - 0.5, testing::unit_random(engine) - 0.5,
+                    testing::unit_random(engine) - 0.5);
+      };
+      std::vector<ParticleSeed> seeds;
+      for (std::uint64_t k = 0; k < 140; ++k) {
+        const Vec3 x(5 * testing::unit_random(engine), 5 * testing::unit_random(engine), 5 * testing::unit_random(engine));
+        seeds.push_back(sphere(k, k % 2 == 0 ? 1.0 : 1.4, x, random_vector(), random_vector()));
       }
-    }
-    ASSERT_GT(pairs.size(), 200u);
-    const ForceContext context{box, pairs, 1e-5};
-    std::vector<Vec3> force(particles.size(), Vec3::Zero());
-    std::vector<Vec3> torque(particles.size(), Vec3::Zero());
-    std::size_t within_reach = 0;
-    for (const NeighbourPair& pair : pairs) {
-      const double touching = particles.radius[pair.i] + particles.radius[pair.j];
-      const double reach = touching + parameters.gap_max * (0.5 * touching);
-      const Vec3 r = context.pair_frame().separation(particles.position[pair.i], particles.position[pair.j], pair.image);
-      if (r.x() * r.x() + r.y() * r.y() + r.z() * r.z() >= reach * reach) continue;
-      ++within_reach;
-      const PairResult result =
-          model == LubricationModel::full
-              ? eigen_form_of_the_full_model(parameters, particles, context.pair_frame(), pair)
-              : scalar_form_of_the_normal_model(parameters, particles, context.pair_frame(), pair);
-      torque[pair.i] += result.torque_i;
-      torque[pair.j] += result.torque_j;
-      force[pair.i] += result.force_i;
-      force[pair.j] -= result.force_i;
-    }
-    ASSERT_GT(within_reach, 130u);  // more than two batches
-    ASSERT_LT(within_reach, pairs.size());
-    LubricationForce term(parameters, 0.7);
-    term.add_forces(context, particles);
-    for (std::size_t k = 0; k < particles.size(); ++k) {
-      for (int c = 0; c < 3; ++c) {
-        EXPECT_EQ(particles.force[k][c], force[k][c]) << k;
-        EXPECT_EQ(particles.torque[k][c], torque[k][c]) << k;
+      ParticleSystem particles = make_particles(seeds, 1.0);
+      std::vector<NeighbourPair> pairs;
+      for (std::uint32_t i = 0; i < particles.size(); ++i) {
+        for (std::uint32_t j = i + 1; j < particles.size(); ++j) {
+          const MinimumImage separation = box.minimum_image(particles.position[i], particles.position[j]);
+          const double touching = particles.radius[i] + particles.radius[j];
+          if (separation.branch.norm() > touching * 1.1) continue;
+          NeighbourPair pair{i, j};
+          for (std::size_t c = 0; c < 3; ++c) pair.image[c] = static_cast<std::int8_t>(separation.image[c]);
+          pairs.push_back(pair);
+        }
       }
+      ASSERT_GT(pairs.size(), 200u);
+      ForceContext context{box, pairs, 1e-5};
+      context.part = part;
+      std::vector<Vec3> force(particles.size(), Vec3::Zero());
+      std::vector<Vec3> torque(particles.size(), Vec3::Zero());
+      std::size_t within_reach = 0;
+      for (const NeighbourPair& pair : pairs) {
+        const double touching = particles.radius[pair.i] + particles.radius[pair.j];
+        const double reach = touching + parameters.gap_max * (0.5 * touching);
+        const Vec3 r = context.pair_frame().separation(particles.position[pair.i], particles.position[pair.j], pair.image);
+        if (r.x() * r.x() + r.y() * r.y() + r.z() * r.z() >= reach * reach) continue;
+        // The part apart leaves the touching pairs' normal resistance to the substeps.
+        const bool is_touching = r.x() * r.x() + r.y() * r.y() + r.z() * r.z() < touching * touching;
+        const bool rest = part == PairPart::apart && is_touching;
+        if (rest && model == LubricationModel::normal) continue;
+        ++within_reach;
+        const PairResult result =
+            model == LubricationModel::full
+                ? eigen_form_of_the_full_model(parameters, particles, context.pair_frame(), pair, rest)
+                : scalar_form_of_the_normal_model(parameters, particles, context.pair_frame(), pair);
+        torque[pair.i] += result.torque_i;
+        torque[pair.j] += result.torque_j;
+        force[pair.i] += result.force_i;
+        force[pair.j] -= result.force_i;
+      }
+      ASSERT_GT(within_reach, 64u);  // more than one batch
+      ASSERT_LT(within_reach, pairs.size());
+      LubricationForce term(parameters, 0.7);
+      term.add_forces(context, particles);
+      for (std::size_t k = 0; k < particles.size(); ++k) {
+        for (int c = 0; c < 3; ++c) {
+          EXPECT_EQ(particles.force[k][c], force[k][c]) << k;
+          EXPECT_EQ(particles.torque[k][c], torque[k][c]) << k;
+        }
+      }
+      EXPECT_EQ(term.pairs().size(), within_reach);
     }
-    EXPECT_EQ(term.pairs().size(), within_reach);
   }
 }
 

@@ -21,6 +21,7 @@ LubricationBatch random_batch(std::size_t count, std::uint64_t seed) {
     batch.ry[k] = used ? uniform(engine) : 0.0;
     batch.rz[k] = used ? 1.0 + 0.2 * uniform(engine) : 0.0;
     batch.distance[k] = used ? std::sqrt(batch.rx[k] * batch.rx[k] + batch.ry[k] * batch.ry[k] + batch.rz[k] * batch.rz[k]) : 1.0;
+    batch.whole[k] = used && k % 5 == 0 ? 0.0 : 1.0;  // some pairs without the normal part
     for (double* lane : {batch.vx, batch.vy, batch.vz, batch.wix, batch.wiy, batch.wiz, batch.wjx, batch.wjy, batch.wjz,
                          batch.normal, batch.shear, batch.pump_i, batch.pump_j, batch.rotation_i, batch.rotation_j,
                          batch.rotation_ij}) {
@@ -138,6 +139,7 @@ TEST(LubricationKernels, AFullModelLaneIsTheScalarFormulasOfItsPair) {
   batch.rotation_i[0] = 0.75;
   batch.rotation_j[0] = 0.6;
   batch.rotation_ij[0] = 0.1;
+  batch.whole[0] = 1.0;
   full_lubrication_kernel(batch, 1);
   // n = z, v.n = -0.5: normal part -7 (-0.5) = 3.5 along z; tangential -3 * 0.25 along x; pump
   // Y^B_11 (omega_i x n) = -1.5 (2 y x z) = -1.5 * 2 x = -3 x.

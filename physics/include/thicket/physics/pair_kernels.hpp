@@ -23,6 +23,9 @@ struct alignas(64) LubricationBatch {
   alignas(64) BatchLanes<double> vx, vy, vz;
   alignas(64) BatchLanes<double> wix, wiy, wiz, wjx, wjy, wjz;
   alignas(64) BatchLanes<double> normal, shear, pump_i, pump_j, rotation_i, rotation_j, rotation_ij;
+  // 1: the pair's whole force; 0: all of it but the normal resistance's (`full`, a touching pair
+  // in the part apart of multiple time steps: its normal resistance acts on the substeps).
+  alignas(64) BatchLanes<double> whole;
   // Outputs: the force on i (on j: its negation) and the torques on i and on j.
   alignas(64) BatchLanes<double> fx, fy, fz, tix, tiy, tiz, tjx, tjy, tjz;
 };
