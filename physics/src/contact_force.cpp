@@ -285,15 +285,6 @@ void ContactForce::add_range_in_lanes(const ForceContext& context, const Particl
   std::array<std::uint32_t, pair_batch_size> batch_slots;
   std::size_t count = 0;
   const auto flush = [&] {
-    // Finite inputs in the lanes past the last pair (computed and thrown away).
-    for (std::size_t k = count; k < pair_batch_size && k % 8 != 0; ++k) {
-      batch.distance[k] = 1.0;
-      for (double* lane : {batch.rx, batch.ry, batch.rz, batch.touching, batch.vx, batch.vy, batch.vz, batch.damping,
-                           batch.a_i, batch.a_j, batch.wix, batch.wiy, batch.wiz, batch.wjx, batch.wjy, batch.wjz,
-                           batch.sx, batch.sy, batch.sz, batch.held}) {
-        lane[k] = 0.0;
-      }
-    }
     contact_kernel(law, batch, count);
     for (std::size_t k = 0; k < count; ++k) {
       const std::uint32_t p = batch_slots[k];

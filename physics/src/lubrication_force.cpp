@@ -5,8 +5,6 @@
 #include <stdexcept>
 #include <tuple>
 
-#include <Eigen/Geometry>  // cross products
-
 #include "pair_ranges.hpp"
 #include "thicket/physics/pair_kernels.hpp"
 
@@ -61,83 +59,6 @@ void LubricationForce::add_forces(const ForceContext& context, ParticleSystem& p
   });
 }
 
-namespace {
-// Of a pair's force: all of it, its normal resistance's part (-(S + X)(v_ij . n) n), or the rest.
-enum class PairShare { whole, normal, rest };
-
-// The pair's force on i from its resistances, added to both spheres with their torques. In
-// scalars and file-local so that it is inlined into the pair loop: as a call through the
-// library's symbol table (12 arguments, Eigen temporaries) it was a quarter of the paper
-// scene's instructions (callgrind, docs/benchmarks.md, "The lubrication kernel in scalars").
-// Each component is the expression the Eigen form evaluated, in its order ((a + b) + c, a dot
-// product as (x + y) + z), so the bits are the same (the reference scenes, tested).
-inline Vec3 add_pair_force(PairShare share, bool full, const LubricationResistance& resistance, const Vec3& n,
-                           const Vec3& v_ij, double approach, std::uint32_t i, std::uint32_t j,
-                           const Vec3* angular_velocity, Vec3* force, Vec3* torque) {
-  const double nx = n.x();
-  const double ny = n.y();
-  const double nz = n.z();
-  double fx = 0.0;
-  double fy = 0.0;
-  double fz = 0.0;
-  if (!full) {
-    const double normal = resistance.squeeze * approach;
-    fx = -normal * nx;
-    fy = -normal * ny;
-    fz = -normal * nz;
-  } else {
-    if (share != PairShare::rest) {
-      const double magnitude = -resistance.normal() * approach;
-      fx = magnitude * nx;
-      fy = magnitude * ny;
-      fz = magnitude * nz;
-    }
-    if (share != PairShare::normal) {
-      // The tangential, pump and rotation terms: F += -Y^A (I - nn).v_ij + Y^B_11 (omega_i x n)
-      // + Y^B_21 (omega_j x n).
-      const Vec3& w_i = angular_velocity[i];
-      const Vec3& w_j = angular_velocity[j];
-      const double tx = v_ij.x() - approach * nx;
-      const double ty = v_ij.y() - approach * ny;
-      const double tz = v_ij.z() - approach * nz;
-      const double shear = -resistance.shear;
-      const double pump_i = resistance.pump_i;
-      const double pump_j = resistance.pump_j;
-      fx += (shear * tx + pump_i * (w_i.y() * nz - w_i.z() * ny)) + pump_j * (w_j.y() * nz - w_j.z() * ny);
-      fy += (shear * ty + pump_i * (w_i.z() * nx - w_i.x() * nz)) + pump_j * (w_j.z() * nx - w_j.x() * nz);
-      fz += (shear * tz + pump_i * (w_i.x() * ny - w_i.y() * nx)) + pump_j * (w_j.x() * ny - w_j.y() * nx);
-      // The torque on j is the torque on i with i <-> j: n -> -n and v_ij -> v_ji, so
-      // v_ji x (-n) = v_ij x n, and beta -> 1/beta turns Y^B_11 into Y^B_21 and Y^C_11 into
-      // Y^C_11 seen from j (Y^C_12 is symmetric). T_i = -Y^B_11 (v_ij x n) - (I - nn).u_i with
-      // u_i = Y^C_11 omega_i + Y^C_12 omega_j.
-      const double sx = v_ij.y() * nz - v_ij.z() * ny;
-      const double sy = v_ij.z() * nx - v_ij.x() * nz;
-      const double sz = v_ij.x() * ny - v_ij.y() * nx;
-      const auto add_torque = [&](Vec3& t, double pump, double rotation_own, const Vec3& w_own, const Vec3& w_other) {
-        const double ux = rotation_own * w_own.x() + resistance.rotation_ij * w_other.x();
-        const double uy = rotation_own * w_own.y() + resistance.rotation_ij * w_other.y();
-        const double uz = rotation_own * w_own.z() + resistance.rotation_ij * w_other.z();
-        const double along = (ux * nx + uy * ny) + uz * nz;
-        t.x() += -pump * sx - (ux - along * nx);
-        t.y() += -pump * sy - (uy - along * ny);
-        t.z() += -pump * sz - (uz - along * nz);
-      };
-      add_torque(torque[i], pump_i, resistance.rotation_i, w_i, w_j);
-      add_torque(torque[j], pump_j, resistance.rotation_j, w_j, w_i);
-    }
-  }
-  Vec3& f_i = force[i];
-  Vec3& f_j = force[j];
-  f_i.x() += fx;
-  f_i.y() += fy;
-  f_i.z() += fz;
-  f_j.x() -= fx;
-  f_j.y() -= fy;
-  f_j.z() -= fz;
-  return {fx, fy, fz};
-}
-}  // namespace
-
 void LubricationForce::begin_touching(const ForceContext& context, const ParticleSystem& particles,
                                       std::size_t threads) {
   prepare_coefficients(context, particles);
@@ -176,9 +97,10 @@ struct PairResistances {
 };
 }  // namespace
 
-void LubricationForce::add_touching(const ParticleSystem& particles, const TouchingPairGeometry& pair, Vec3* force,
-                                    Vec3* torque, int thread) {
-  // A touching pair is at h_min: the resistances of its sizes there, as add_range takes them.
+Vec3 LubricationForce::add_touching_pair_force(const ParticleSystem& particles, const TouchingPairGeometry& pair,
+                                               Vec3* force) const {
+  // A touching pair is at h_min: the resistances of its sizes there, as add_range_in_lanes
+  // takes them.
   const double a_i = particles.radius[pair.i];
   const double a_j = particles.radius[pair.j];
   const std::uint8_t s_i = particles.species[pair.i];
@@ -194,12 +116,16 @@ void LubricationForce::add_touching(const ParticleSystem& particles, const Touch
   const Vec3& n = pair.normal;
   const Vec3& v_ij = pair.relative_velocity;
   const double approach = v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z();
-  // add_pair_force's normal share, written out: the call (not inlined) cost this loop 50% more
-  // instructions (callgrind, docs/benchmarks.md); the bits are the same (tested).
   const double magnitude = -normal_resistance * approach;
   const Vec3 force_on_i(magnitude * n.x(), magnitude * n.y(), magnitude * n.z());
   force[pair.i] += force_on_i;
   force[pair.j] -= force_on_i;
+  return force_on_i;
+}
+
+void LubricationForce::add_touching(const ParticleSystem& particles, const TouchingPairGeometry& pair, Vec3* force,
+                                    Vec3* torque, int thread) {
+  const Vec3 force_on_i = add_touching_pair_force(particles, pair, force);
   (void)torque;
   if (keep_records_) pairs_[1][static_cast<std::size_t>(thread)].value.push_back({pair.i, pair.j, pair.branch, force_on_i, true});
 }
@@ -207,68 +133,32 @@ void LubricationForce::add_touching(const ParticleSystem& particles, const Touch
 void LubricationForce::add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin,
                                  std::size_t end, Vec3* force, Vec3* torque,
                                  std::vector<LubricatedPair>& lubricated) const {
-  const bool full = parameters_.model == LubricationModel::full;
   if (context.part != PairPart::touching) {
     add_range_in_lanes(context, particles, begin, end, force, torque, lubricated);
     return;
   }
+  // The touching part in its own pass (multiple time steps with no contact loop to ride): each
+  // touching pair's normal resistance, as a rider adds it.
   const PairFrame frame = context.pair_frame();
   const Vec3* position = particles.position.data();
   const Vec3* velocity = particles.velocity.data();
   const double* radius = particles.radius.data();
-  const double gap_max = parameters_.gap_max;
-  const double gap_min = parameters_.gap_min;
   const NeighbourPair* pairs = context.pairs.data();  // a local: see ContactForce::add_range
-  const Vec3* angular_velocity = particles.angular_velocity.data();
-  const std::uint8_t* species = particles.species.data();
-  const PairResistances resistances{species_radius_.data(), species_radius_.size(), coefficients_.data(),
-                                    at_gap_min_.data(), parameters_.model, parameters_.viscosity};
   for (std::size_t p = begin; p < end; ++p) {
     const NeighbourPair& pair = pairs[p];
-    const double a_i = radius[pair.i];
-    const double a_j = radius[pair.j];
-    const double touching = a_i + a_j;
-    const double mean_radius = 0.5 * touching;
-    const double reach = touching + gap_max * mean_radius;
+    const double touching = radius[pair.i] + radius[pair.j];
     const Vec3 branch = frame.separation(position[pair.i], position[pair.j], pair.image);
     const double rx = branch.x();
     const double ry = branch.y();
     const double rz = branch.z();
     const double distance_sq = rx * rx + ry * ry + rz * rz;
-    if (distance_sq >= reach * reach) continue;  // h >= h_max: cut to zero, no shift
-    const bool is_touching = distance_sq < touching * touching;  // as ContactForce decides it
-    // The parts (multiple time steps): `touching` is the normal resistance of the touching pairs
-    // (the contacts' dashpot, on the substeps), `apart` everything else, the touching pairs'
-    // tangential and rotational resistances among it (the `normal` model has none).
-    PairShare share = PairShare::whole;
-    if (context.part == PairPart::touching) {
-      if (!is_touching) continue;
-      share = PairShare::normal;
-    } else if (context.part == PairPart::apart && is_touching) {
-      if (!full) continue;
-      share = PairShare::rest;
-    }
-
-    const double distance = std::sqrt(distance_sq);
-    const double inverse = 1.0 / distance;
-    const Vec3 n(rx * inverse, ry * inverse, rz * inverse);
-    const double regularised_gap = gap_min * mean_radius;
-    const bool at_gap_min = !(distance - touching > regularised_gap);
-    const double effective_gap = at_gap_min ? regularised_gap : distance - touching;
-    // v_ij = v_i - v_j(image): the Lees-Edwards image velocity included.
-    const Vec3 v_ij = frame.relative_velocity(velocity[pair.i], velocity[pair.j], pair.image);
-    const double approach = v_ij.x() * n.x() + v_ij.y() * n.y() + v_ij.z() * n.z();
-
-    const LubricationResistance resistance =
-        resistances.of(species[pair.i], species[pair.j], a_i, a_j, at_gap_min, effective_gap);
-    const Vec3 force_on_i =
-        add_pair_force(share, full, resistance, n, v_ij, approach, pair.i, pair.j, angular_velocity, force, torque);
-
-    // "Touching" by the test ContactForce uses, so the records of the same pairs are annotated.
-    lubricated.push_back({pair.i, pair.j, branch, force_on_i, is_touching});
+    if (!(distance_sq < touching * touching)) continue;  // as ContactForce decides it
+    const double inverse = 1.0 / std::sqrt(distance_sq);
+    const TouchingPairGeometry geometry{pair.i, pair.j, branch, Vec3(rx * inverse, ry * inverse, rz * inverse),
+                                        frame.relative_velocity(velocity[pair.i], velocity[pair.j], pair.image)};
+    lubricated.push_back({pair.i, pair.j, branch, add_touching_pair_force(particles, geometry, force), true});
   }
 }
-
 
 namespace {
 // The pairs of a batch as the records and the accumulation need them.
@@ -302,15 +192,6 @@ void LubricationForce::add_range_in_lanes(const ForceContext& context, const Par
   std::array<BatchPair, pair_batch_size> batch_pairs;
   std::size_t count = 0;
   const auto flush = [&] {
-    // Finite inputs in the lanes past the last pair (they are computed and thrown away).
-    for (std::size_t k = count; k < pair_batch_size && k % 8 != 0; ++k) {
-      batch.distance[k] = 1.0;
-      for (double* lane : {batch.rx, batch.ry, batch.rz, batch.vx, batch.vy, batch.vz, batch.wix, batch.wiy, batch.wiz,
-                           batch.wjx, batch.wjy, batch.wjz, batch.normal, batch.shear, batch.pump_i, batch.pump_j,
-                           batch.rotation_i, batch.rotation_j, batch.rotation_ij, batch.whole}) {
-        lane[k] = 0.0;
-      }
-    }
     if (full) {
       full_lubrication_kernel(batch, count);
     } else {

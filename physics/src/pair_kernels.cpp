@@ -17,6 +17,8 @@
 
 #include <hwy/highway.h>
 
+#include <initializer_list>
+
 #include "thicket/physics/pair_kernels.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -229,21 +231,42 @@ std::vector<PairKernelsTarget> runnable_targets() {
   return targets;
 }
 
+// Finite inputs in the lanes past the last pair up to the next multiple of 8 (the widest
+// target's lanes): they are computed and thrown away.
+void pad_lanes(std::size_t count, double* distance, std::initializer_list<double*> lanes) {
+  for (std::size_t k = count; k < pair_batch_size && k % 8 != 0; ++k) {
+    distance[k] = 1.0;
+    for (double* lane : lanes) lane[k] = 0.0;
+  }
+}
+
 const PairKernelsTarget& chosen_target() {
   static const PairKernelsTarget chosen = runnable_targets().front();  // the CPU does not change
   return chosen;
 }
 }  // namespace
 
+void pad_lanes(LubricationBatch& b, std::size_t count) {
+  pad_lanes(count, b.distance,
+            {b.rx, b.ry, b.rz, b.vx, b.vy, b.vz, b.wix, b.wiy, b.wiz, b.wjx, b.wjy, b.wjz, b.normal, b.shear, b.pump_i,
+             b.pump_j, b.rotation_i, b.rotation_j, b.rotation_ij, b.whole});
+}
+
 void full_lubrication_kernel(LubricationBatch& batch, std::size_t count) {
+  pad_lanes(batch, count);
   chosen_target().full_lubrication(batch, count);
 }
 
 void normal_lubrication_kernel(LubricationBatch& batch, std::size_t count) {
+  pad_lanes(batch, count);
   chosen_target().normal_lubrication(batch, count);
 }
 
 void contact_kernel(const ContactLaw& law, ContactBatch& batch, std::size_t count) {
+  pad_lanes(count, batch.distance,
+            {batch.rx, batch.ry, batch.rz, batch.touching, batch.vx, batch.vy, batch.vz, batch.damping, batch.a_i,
+             batch.a_j, batch.wix, batch.wiy, batch.wiz, batch.wjx, batch.wjy, batch.wjz, batch.sx, batch.sy, batch.sz,
+             batch.held});
   chosen_target().contact(law, batch, count);
 }
 

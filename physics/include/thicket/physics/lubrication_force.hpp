@@ -73,13 +73,15 @@ class LubricationForce final : public ForceTerm, public TouchingPairRider {
   [[nodiscard]] std::vector<LubricatedPair> pairs() const;
 
  private:
-  // Pairs [begin, end): one thread's share, adding into `force` and `torque`.
+  // Pairs [begin, end): one thread's share, adding into `force` and `torque`: the part
+  // `touching` here, the others in add_range_in_lanes.
   void add_range(const ForceContext& context, const ParticleSystem& particles, std::size_t begin, std::size_t end,
                  Vec3* force, Vec3* torque, std::vector<LubricatedPair>& lubricated) const;
-  // The same for the whole model (one evaluation of every part), its forces (and torques) in
-  // SIMD lanes: the same bits.
+  // The whole model or its part `apart`, the forces (and torques) in SIMD lanes.
   void add_range_in_lanes(const ForceContext& context, const ParticleSystem& particles, std::size_t begin,
                           std::size_t end, Vec3* force, Vec3* torque, std::vector<LubricatedPair>& lubricated) const;
+  // A touching pair's normal resistance (at h_min), added to both spheres; returns F^L_i.
+  Vec3 add_touching_pair_force(const ParticleSystem& particles, const TouchingPairGeometry& pair, Vec3* force) const;
   // Every pair of the last evaluation of each part, in pair order within a part.
   template <class Visit>
   void for_each_pair(Visit&& visit) const {

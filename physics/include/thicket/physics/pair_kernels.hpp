@@ -60,8 +60,9 @@ inline constexpr double contact_state_frictionless = 0.0;
 inline constexpr double contact_state_sticking = 1.0;
 inline constexpr double contact_state_sliding = 2.0;
 
-// Fill the outputs of pairs [0, count) (count <= pair_batch_size; the lanes up to the next
-// multiple of 8 are computed too and must hold finite inputs).
+// Fill the outputs of pairs [0, count) (count <= pair_batch_size). The lanes past count up to
+// the next multiple of 8 are computed too: these functions set their inputs finite (the
+// targets' raw kernels of runnable_pair_kernels() leave that to their caller).
 void full_lubrication_kernel(LubricationBatch& batch, std::size_t count);
 // The `normal` model: F = -S (v_ij . n) n from `normal` = S, into fx, fy, fz only.
 void normal_lubrication_kernel(LubricationBatch& batch, std::size_t count);
