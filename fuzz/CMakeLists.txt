@@ -12,8 +12,8 @@ set(THICKET_FUZZ_LONG_SECONDS 600 CACHE STRING "Seconds of fuzzing per target un
 # there is one), with two tests:
 #   fuzz.<name>       (label fuzz): every seed, then THICKET_FUZZ_SHORT_SECONDS of mutations;
 #   fuzz.<name>.long  (label fuzz-long): THICKET_FUZZ_LONG_SECONDS, both jobs of the machine.
-# A test fails on any crash, abort, sanitizer report, leak, input slower than TIMEOUT s, single
-# allocation beyond MALLOC_LIMIT_MB or memory use beyond that + 1 GB. The inputs it finds go to fuzz/work/<name>/ in the build tree (the
+# A test fails on any crash, abort, sanitizer report, leak, input slower than TIMEOUT s, operator
+# new beyond MALLOC_LIMIT_MB or memory use beyond that + 1 GB (a malloc beyond it returns NULL). The inputs it finds go to fuzz/work/<name>/ in the build tree (the
 # committed corpus is read, never written); a failing input is fuzz/artifacts/<name>/crash-*.
 function(thicket_add_fuzzer name)
   cmake_parse_arguments(arg "" "MAX_LEN;MALLOC_LIMIT_MB;TIMEOUT" "LIBRARIES" ${ARGN})
@@ -34,10 +34,14 @@ function(thicket_add_fuzzer name)
              -artifact_prefix=${artifacts}/ ${work} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   # allocator_may_return_null: a malloc that cannot be served returns NULL, as it does outside
   # the sanitizer. libhdf5 (C, not instrumented) mallocs what a damaged file claims (a string of
-  # 40 GB) and reports the failure as an error, which thicket turns into a message; an
-  # operator new that fails (thicket's own code) is still reported as out of memory.
+  # 40 GB, a local heap of 8 GiB) and reports the failure as an error, which thicket turns into a
+  # message; an operator new that fails (thicket's own code) is still reported as out of memory.
+  # max_allocation_size_mb: a single malloc beyond MALLOC_LIMIT_MB is refused (NULL) by the
+  # sanitizer's allocator before libFuzzer's malloc hook would call it a finding. Outside the
+  # sanitizer such a malloc is only address space (Linux overcommits) that libhdf5 frees when its
+  # read past the end of the file fails (docs/fuzzing.md).
   set(environment "TMPDIR=${CMAKE_CURRENT_BINARY_DIR}/tmp"
-                  "ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/asan.supp"
+                  "ASAN_OPTIONS=detect_leaks=1:allocator_may_return_null=1:max_allocation_size_mb=${arg_MALLOC_LIMIT_MB}:suppressions=${CMAKE_CURRENT_SOURCE_DIR}/asan.supp"
                   "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0"
                   "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
   add_test(NAME fuzz.${name} COMMAND ${target} -max_total_time=${THICKET_FUZZ_SHORT_SECONDS} ${common})
