@@ -89,6 +89,15 @@ ParameterBinding<LubricationParameters> lubrication_binding() {
                      "normal: the 1/h squeeze only; full: adds the ln(abar/h) squeeze, shear, pump and rotation "
                      "terms and their torques",
                      {{"normal", LubricationModel::normal}, {"full", LubricationModel::full}});
+  lubrication.choice(&P::squeeze, "squeeze",
+                     "explicit: the normal resistance at the half-step velocities (the step stays below tau_v/2); "
+                     "implicit: solved for at the next half-step velocities (conjugate gradients), no limit from "
+                     "tau_v",
+                     {{"explicit", SqueezeStep::explicit_}, {"implicit", SqueezeStep::implicit}});
+  lubrication.real(&P::squeeze_tolerance, "squeeze_tolerance",
+                   "implicit squeeze: the solve stops at |residual| <= squeeze_tolerance |impulse of the step|")
+      .greater_than(0.0)
+      .less_than(1.0);
   lubrication.real(&P::gap_min, "gap_min",
                    "regularisation h_min / abar: a smaller gap (or an overlap) uses h_min (abar = the pair's mean "
                    "radius); must be below gap_max")

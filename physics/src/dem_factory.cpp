@@ -295,6 +295,14 @@ TimescaleInputs choose_substep(const Settings& integrator_settings, const Integr
       if (term->splits_at_contact()) split.emplace_back(term->name());
     }
   }
+  for (const std::unique_ptr<ForceTerm>& term : terms) {
+    if (term->has_implicit_forces()) {
+      section.fail("inner",
+                   "no multiple time steps with a term solved implicitly (" + std::string(term->name()) +
+                       ": the implicit squeeze has no tau_v limit to lift; use one or the other)",
+                   multiple.inner);
+    }
+  }
   if (inner.empty()) {
     section.fail("inner", "one of the scene's force terms (" + (names.empty() ? std::string("none") : names) + ")",
                  multiple.inner);

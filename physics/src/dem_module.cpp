@@ -190,6 +190,13 @@ void DemModule::evaluate_forces(std::span<const TermCall> calls, double dt, bool
     call.term->add_forces(context, particles_);
   }
   if (threaded) buffers_.add_into(particles_);
+  // A term solving for its forces needs every other term's first (the implicit squeeze).
+  context.riders = {};
+  for (const TermCall& call : calls) {
+    if (!call.term->has_implicit_forces()) continue;
+    context.part = call.part;
+    call.term->add_implicit_forces(context, particles_);
+  }
 }
 
 void DemModule::evaluate_outer_forces(bool advance_history) {
@@ -446,6 +453,9 @@ std::vector<std::pair<std::string, double>> DemModule::figures() const {
   std::vector<std::pair<std::string, double>> figures;
   if (adjustable_) figures.emplace_back("contact_stiffness", adjustable_->stiffness());
   if (substep_integrator_) figures.emplace_back("substeps", static_cast<double>(substeps_));
+  for (const auto& term : terms_) {
+    for (auto& figure : term->figures()) figures.push_back(std::move(figure));
+  }
   if (stiffness_rule_) {
     figures.emplace_back("contact_stiffness_jammed", stiffness_rule_->jammed() ? 1.0 : 0.0);
     if (const auto exponent = stiffness_rule_->response_exponent()) {

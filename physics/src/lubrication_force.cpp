@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <tuple>
 
@@ -52,6 +53,10 @@ void LubricationForce::add_forces(const ForceContext& context, ParticleSystem& p
     if (!replaced) continue;
     pairs_[k].resize(threads);
     for (auto& list : pairs_[k]) list.value.clear();
+  }
+  if (implicit()) {
+    collect_squeezed_pairs(context, particles);
+    if (parameters_.model == LubricationModel::normal) return;  // the squeeze is all of it
   }
   auto& records = pairs_[context.part == PairPart::touching ? 1 : 0];
   for_pair_ranges(context, particles, [&](int thread, std::size_t begin, std::size_t end, Vec3* force, Vec3* torque) {
@@ -240,8 +245,9 @@ void LubricationForce::add_range_in_lanes(const ForceContext& context, const Par
     if (distance_sq >= reach * reach) continue;  // h >= h_max: cut to zero, no shift
     const bool is_touching = distance_sq < touching * touching;  // as ContactForce decides it
     // The part `apart` (multiple time steps) leaves the touching pairs' normal resistance to the
-    // substeps: their rest in the `full` model, nothing of them in `normal`.
-    const bool whole = !(context.part == PairPart::apart && is_touching);
+    // substeps: their rest in the `full` model, nothing of them in `normal`; the implicit
+    // squeeze leaves every pair's to add_implicit_forces.
+    const bool whole = !(implicit() || (context.part == PairPart::apart && is_touching));
     if (!whole && !full) continue;
     const double distance = std::sqrt(distance_sq);
     const double regularised_gap = gap_min * mean_radius;
@@ -284,6 +290,73 @@ void LubricationForce::add_range_in_lanes(const ForceContext& context, const Par
   if (count > 0) flush();
 }
 
+void LubricationForce::collect_squeezed_pairs(const ForceContext& context, const ParticleSystem& particles) {
+  // The pairs within reach, with the geometry and the normal resistance (S, + X in `full`) at
+  // h_eff as add_range_in_lanes takes them; one list, in pair order (the solve is one system).
+  const PairFrame frame = context.pair_frame();
+  const Vec3* position = particles.position.data();
+  const double* radius = particles.radius.data();
+  const std::uint8_t* species = particles.species.data();
+  const PairResistances resistances{species_radius_.data(), species_radius_.size(), coefficients_.data(),
+                                    at_gap_min_.data(), parameters_.model, parameters_.viscosity};
+  std::vector<LubricatedPair>& records = pairs_[1].front().value;
+  squeezed_.clear();
+  for (const NeighbourPair& pair : context.pairs) {
+    const double a_i = radius[pair.i];
+    const double a_j = radius[pair.j];
+    const double touching = a_i + a_j;
+    const double mean_radius = 0.5 * touching;
+    const double reach = touching + parameters_.gap_max * mean_radius;
+    const Vec3 branch = frame.separation(position[pair.i], position[pair.j], pair.image);
+    const double distance_sq = branch.squaredNorm();
+    if (distance_sq >= reach * reach) continue;  // h >= h_max: cut to zero, no shift
+    const double distance = std::sqrt(distance_sq);
+    const double regularised_gap = parameters_.gap_min * mean_radius;
+    const bool at_gap_min = !(distance - touching > regularised_gap);
+    const double effective_gap = at_gap_min ? regularised_gap : distance - touching;
+    const double resistance =
+        resistances.of(species[pair.i], species[pair.j], a_i, a_j, at_gap_min, effective_gap).normal();
+    const Vec3 normal = branch / distance;
+    // v_ij = v_i - v_j + (the image's velocity term), so v_ij . n = n . (v_i - v_j) + s.
+    const double image_approach = normal.dot(frame.relative_velocity(Vec3::Zero(), Vec3::Zero(), pair.image));
+    squeezed_.push_back({pair.i, pair.j, normal, resistance, image_approach});
+    records.push_back({pair.i, pair.j, branch, Vec3::Zero(), distance_sq < touching * touching});
+  }
+}
+
+void LubricationForce::add_implicit_forces(const ForceContext& context, ParticleSystem& particles) {
+  if (!implicit()) return;
+  // Bounded: conjugate gradients end in at most 3N steps in exact arithmetic; far fewer here.
+  constexpr std::int64_t max_iterations = 1000;
+  last_solve_ = solve_squeeze(squeezed_, particles.mass, particles.velocity, particles.force, context.timestep,
+                              parameters_.squeeze_tolerance, max_iterations, solved_velocity_);
+  largest_iterations_ = std::max(largest_iterations_, last_solve_.iterations);
+  std::vector<LubricatedPair>& records = pairs_[1].front().value;
+  for (std::size_t k = 0; k < squeezed_.size(); ++k) {
+    const SqueezedPair& pair = squeezed_[k];
+    const Vec3 force_on_i = squeeze_force_on_i(pair, solved_velocity_);
+    particles.force[pair.i] += force_on_i;
+    particles.force[pair.j] -= force_on_i;
+    records[k].force_on_i = force_on_i;
+  }
+}
+
+std::vector<std::pair<std::string, double>> LubricationForce::figures() const {
+  if (!implicit()) return {};
+  return {{"squeeze_iterations_largest", static_cast<double>(largest_iterations_)},
+          {"squeeze_iterations_last", static_cast<double>(last_solve_.iterations)}};
+}
+
+void LubricationForce::check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const {
+  (void)particles;
+  if (last_solve_.converged) return;
+  std::ostringstream what;
+  what << "the implicit squeeze's conjugate gradients did not converge: relative residual " << last_solve_.residual
+       << " after " << last_solve_.iterations << " iterations, tolerance " << parameters_.squeeze_tolerance
+       << "; lower integrator.timestep, or raise forces.lubrication.squeeze_tolerance";
+  guard.fail_with(what.str());
+}
+
 std::vector<LubricatedPair> LubricationForce::pairs() const {
   std::vector<LubricatedPair> all;
   for_each_pair([&all](const LubricatedPair& pair) { all.push_back(pair); });
@@ -300,7 +373,7 @@ void LubricationForce::add_stress(const ForceContext& context, const ParticleSys
 
 void LubricationForce::describe_near_contacts(const ParticleSystem& particles,
                                               std::vector<ContactRecord>& near) const {
-  for_each_pair([&](const LubricatedPair& pair) {
+  for_each_normal_pair([&](const LubricatedPair& pair) {
     if (pair.touching) return;
     const double touching = particles.radius[pair.i] + particles.radius[pair.j];
     const double distance = pair.branch.norm();
@@ -319,7 +392,7 @@ void LubricationForce::describe_near_contacts(const ParticleSystem& particles,
 void LubricationForce::annotate_contacts(std::vector<ContactRecord>& contacts) const {
   // The touching pairs sorted by (i, j), so the records may come in any order.
   std::vector<const LubricatedPair*> touching;
-  for_each_pair([&touching](const LubricatedPair& pair) {
+  for_each_normal_pair([&touching](const LubricatedPair& pair) {
     if (pair.touching) touching.push_back(&pair);
   });
   const auto key_of = [](const LubricatedPair* pair) { return std::make_tuple(pair->i, pair->j); };

@@ -376,6 +376,12 @@ TEST_F(MultipleTimestepScene, MistakesAreLocatedErrors) {
   alone.replace(alone.find("flow: {shear_rate: 1.0, stokes_number: 0.04}"), 44, "flow: {shear_rate: 1.0}");
   EXPECT_EQ(error_key(alone), "integrator.multiple_timestep.inner");
   EXPECT_NE(last_message_.find("outer term"), std::string::npos) << last_message_;
+  // The implicit squeeze is solved on the single step only.
+  std::string implicit = with("{inner: contact}");
+  const std::string lubrication = "lubrication: {gap_min: 1.0e-2}";
+  implicit.replace(implicit.find(lubrication), lubrication.size(), "lubrication: {gap_min: 1.0e-2, squeeze: implicit}");
+  EXPECT_EQ(error_key(implicit), "integrator.multiple_timestep.inner");
+  EXPECT_NE(last_message_.find("implicit"), std::string::npos) << last_message_;
 }
 
 }  // namespace

@@ -254,5 +254,57 @@ TEST(OverlapDamping, ADampingPerMassGivesZetaGRootMeffOverKOverTwo) {
   EXPECT_NEAR(dashpot->restitution, 0.51847, 1e-5);
 }
 
+TEST(TimestepRule, AnImplicitSqueezeLeavesTauVOutOfTheStep) {
+  // d = 1 at rho = 1, k_n = 1e4, lubrication at gap_min = 1e-3. Explicit: auto 0.1 tau_v =
+  // 1.2e-5. Implicit `normal`: tau_v is still listed but limits nothing, so t_c/50 sets the step
+  // and nothing of the lubrication a fixed one. Implicit `full`: its explicit rest has a limit,
+  // min(m_eff/Y^A, I/Y^C_11) at h_min, for equal spheres Y^A = pi eta a L and
+  // Y^C_11 = (8/5) pi eta a^3 L (L = ln(1/gap_min)): m/(2 pi eta a L) and
+  // 0.4 m a^2/((8/5) pi eta a^3 L) = m/(4 pi eta a L), the rotation.
+  const double mass = 4.0 / 3.0 * std::numbers::pi * 0.125;
+  TimescaleInputs inputs;
+  inputs.smallest_mass = mass;
+  inputs.smallest_diameter = 1.0;
+  inputs.contact_stiffness = 1e4;
+  inputs.species = {{0.5, mass}};
+  inputs.shear_rate = 1.0;
+  const double t_c = std::numbers::pi * std::sqrt(0.5 * mass / 1e4);
+  const auto find = [](const std::vector<Timescale>& scales, const std::string& key) {
+    return std::find_if(scales.begin(), scales.end(), [&](const Timescale& scale) { return scale.key == key; });
+  };
+
+  inputs.lubrication = LubricationTimescaleInputs{1.0, 1e-3, false, true};
+  std::vector<Timescale> scales = model_timescales(inputs);
+  const auto listed = find(scales, "lubrication_time");
+  ASSERT_NE(listed, scales.end());
+  EXPECT_NE(listed->name.find("not a limit"), std::string::npos) << listed->name;
+  TimestepChoice choice = choose_timestep(scales, std::nullopt, 1.0);
+  EXPECT_NEAR(choice.timestep, t_c / 50.0, 1e-15);
+  ASSERT_TRUE(choice.stable_limit.has_value());
+  EXPECT_NEAR(*choice.stable_limit, t_c / 10.0, 1e-15);
+
+  // (Without the contact term, so that the rest's time sets the step.)
+  inputs.contact_stiffness.reset();
+  inputs.lubrication = LubricationTimescaleInputs{1.0, 1e-3, true, true};
+  scales = model_timescales(inputs);
+  const auto rest = find(scales, "lubrication_shear_time");
+  ASSERT_NE(rest, scales.end());
+  const double rotation = mass / (4.0 * std::numbers::pi * 0.5 * std::log(1e3));
+  EXPECT_NEAR(rest->value, rotation, 1e-12 * rotation);
+  choice = choose_timestep(scales, std::nullopt, 1.0);
+  EXPECT_NEAR(choice.timestep, 0.1 * rotation, 1e-15);
+  EXPECT_NEAR(*choice.stable_limit, 0.5 * rotation, 1e-15);
+
+  // Lubrication alone, implicit `normal`: nothing limits, the flow time sets the step.
+  TimescaleInputs alone;
+  alone.smallest_mass = mass;
+  alone.smallest_diameter = 1.0;
+  alone.species = inputs.species;
+  alone.shear_rate = 2.0;
+  alone.lubrication = LubricationTimescaleInputs{1.0, 1e-3, false, true};
+  choice = choose_timestep(model_timescales(alone), std::nullopt, 1.0);
+  EXPECT_NEAR(choice.timestep, 1e-3 / 2.0, 1e-15);
+}
+
 }  // namespace
 }  // namespace thicket::physics

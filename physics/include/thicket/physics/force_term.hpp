@@ -4,7 +4,9 @@
 #include <cstdint>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "thicket/framework/friction_law.hpp"
@@ -91,6 +93,14 @@ class ForceTerm {
     (void)context;
     (void)particles;
   }
+  // A term some of whose forces depend on the velocities they produce and are solved for (the
+  // lubrication's implicit squeeze): after every term's add_forces, with the others' forces
+  // summed in particles.force, add_implicit_forces adds its own. Not with multiple time steps.
+  [[nodiscard]] virtual bool has_implicit_forces() const { return false; }
+  virtual void add_implicit_forces(const ForceContext& context, ParticleSystem& particles) {
+    (void)context;
+    (void)particles;
+  }
   // Appends the contact records of the last add_forces (the term that owns contacts); changes nothing.
   virtual void describe_contacts(const ParticleSystem& particles, std::vector<ContactRecord>& contacts) const {
     (void)particles;
@@ -150,6 +160,8 @@ class ForceTerm {
   // True if add_forces honours ForceContext::part, keeping the last evaluation of each part
   // (touching, apart) for the stress and the records; a term that does not is evaluated whole.
   [[nodiscard]] virtual bool splits_at_contact() const { return false; }
+  // Numbers about the run so far for its summary (e.g. a solver's iteration counts), by name.
+  [[nodiscard]] virtual std::vector<std::pair<std::string, double>> figures() const { return {}; }
   // Throws SimulationError if the last add_forces left something beyond its bound.
   virtual void check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const {
     (void)guard;

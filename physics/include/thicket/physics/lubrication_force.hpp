@@ -6,10 +6,17 @@
 #include <vector>
 
 #include "thicket/physics/force_term.hpp"
-#include "thicket/physics/pair_force_buffers.hpp"
+#include "thicket/physics/implicit_squeeze.hpp"
 #include "thicket/physics/lubrication_resistance.hpp"
+#include "thicket/physics/pair_force_buffers.hpp"
 
 namespace thicket::physics {
+
+// How the step takes the pairs' normal resistance, -(S (+ X))(v_ij . n) n (docs/physics.md).
+enum class SqueezeStep {
+  explicit_,  // at the half-step velocities, as every other velocity-dependent force: dt < tau_v/2
+  implicit,   // at the next half-step velocities, solved for (solve_squeeze): no limit from tau_v
+};
 
 struct LubricationParameters {
   LubricationModel model = LubricationModel::normal;
@@ -18,6 +25,9 @@ struct LubricationParameters {
   // regularises the singularity, h_max = gap_max abar is where the force is cut to zero.
   double gap_min = 1e-3;
   double gap_max = 0.05;
+  SqueezeStep squeeze = SqueezeStep::explicit_;
+  // The implicit squeeze's conjugate gradients stop at |residual| <= tolerance |impulse|.
+  double squeeze_tolerance = 1e-8;
 };
 
 // One pair within reach at the last evaluation.
@@ -46,15 +56,21 @@ class LubricationForce final : public ForceTerm, public TouchingPairRider {
   [[nodiscard]] std::optional<double> pair_reach() const override { return reach_; }
   [[nodiscard]] std::optional<double> suspending_fluid_viscosity() const override { return parameters_.viscosity; }
   // tau_v of every species pair (inputs.species), at h_min with the model's squeeze.
+  // With the implicit squeeze the step is not limited by tau_v (only, in `full`, by the
+  // explicit rest's shear and rotation times).
   void describe_timescales(TimescaleInputs& inputs) const override {
     inputs.lubrication = LubricationTimescaleInputs{parameters_.viscosity, parameters_.gap_min,
-                                                    parameters_.model == LubricationModel::full};
+                                                    parameters_.model == LubricationModel::full, implicit()};
   }
+  // With the implicit squeeze: everything but the squeeze (the `full` model's rest; nothing in
+  // `normal`), and the pairs of the squeeze, which add_implicit_forces solves for.
   void add_forces(const ForceContext& context, ParticleSystem& particles) override;
+  [[nodiscard]] bool has_implicit_forces() const override { return implicit(); }
+  void add_implicit_forces(const ForceContext& context, ParticleSystem& particles) override;
   // The touching pairs and the others can be evaluated apart (multiple time steps), the
-  // touching ones also inside the contact term's loop.
-  [[nodiscard]] bool splits_at_contact() const override { return true; }
-  [[nodiscard]] TouchingPairRider* touching_rider() override { return this; }
+  // touching ones also inside the contact term's loop; not with the implicit squeeze.
+  [[nodiscard]] bool splits_at_contact() const override { return !implicit(); }
+  [[nodiscard]] TouchingPairRider* touching_rider() override { return implicit() ? nullptr : this; }
   void begin_touching(const ForceContext& context, const ParticleSystem& particles, std::size_t threads) override;
   void add_touching(const ParticleSystem& particles, const TouchingPairGeometry& pair, Vec3* force, Vec3* torque,
                     int thread) override;
@@ -69,6 +85,13 @@ class LubricationForce final : public ForceTerm, public TouchingPairRider {
   void describe_near_contacts(const ParticleSystem& particles, std::vector<ContactRecord>& near) const override;
 
   [[nodiscard]] const LubricationParameters& parameters() const { return parameters_; }
+  // The implicit squeeze's last solve (zero iterations with the explicit one).
+  [[nodiscard]] const SqueezeSolve& last_squeeze_solve() const { return last_solve_; }
+  [[nodiscard]] std::int64_t largest_squeeze_iterations() const { return largest_iterations_; }
+  // With the implicit squeeze: the conjugate gradients' iterations, largest so far and last.
+  [[nodiscard]] std::vector<std::pair<std::string, double>> figures() const override;
+  // Throws SimulationError if the implicit squeeze's last solve did not converge.
+  void check_bounds(const BlowUpGuard& guard, const ParticleSystem& particles) const override;
   // The pairs within reach at the last add_forces, in pair order.
   [[nodiscard]] std::vector<LubricatedPair> pairs() const;
 
@@ -82,6 +105,9 @@ class LubricationForce final : public ForceTerm, public TouchingPairRider {
                           std::size_t end, Vec3* force, Vec3* torque, std::vector<LubricatedPair>& lubricated) const;
   // A touching pair's normal resistance (at h_min), added to both spheres; returns F^L_i.
   Vec3 add_touching_pair_force(const ParticleSystem& particles, const TouchingPairGeometry& pair, Vec3* force) const;
+  [[nodiscard]] bool implicit() const { return parameters_.squeeze == SqueezeStep::implicit; }
+  // The squeeze's pairs within reach (the implicit squeeze), in pair order, and their records.
+  void collect_squeezed_pairs(const ForceContext& context, const ParticleSystem& particles);
   // Every pair of the last evaluation of each part, in pair order within a part.
   template <class Visit>
   void for_each_pair(Visit&& visit) const {
@@ -89,6 +115,19 @@ class LubricationForce final : public ForceTerm, public TouchingPairRider {
       for (const auto& list : part) {
         for (const LubricatedPair& pair : list.value) visit(pair);
       }
+    }
+  }
+
+  // The pairs whose records carry the normal force: every pair's, or with the implicit squeeze
+  // the squeeze's alone (the rest of `full` is normal to n).
+  template <class Visit>
+  void for_each_normal_pair(Visit&& visit) const {
+    if (!implicit()) {
+      for_each_pair(visit);
+      return;
+    }
+    for (const auto& list : pairs_[1]) {
+      for (const LubricatedPair& pair : list.value) visit(pair);
     }
   }
 
@@ -108,8 +147,14 @@ class LubricationForce final : public ForceTerm, public TouchingPairRider {
   LubricationParameters parameters_;
   double reach_;
   // The pairs of the last evaluation, per thread (thread order is pair order): [0] of the whole
-  // list or of its pairs apart, [1] of its touching pairs when they were evaluated on their own.
+  // list or of its pairs apart, [1] of its touching pairs when they were evaluated on their own,
+  // or, with the implicit squeeze, [0] the rest of `full` and [1] the squeeze.
   std::array<std::vector<ThreadLocal<std::vector<LubricatedPair>>>, 2> pairs_;
+  // The implicit squeeze: its pairs (parallel to pairs_[1]'s one list), the solved velocities.
+  std::vector<SqueezedPair> squeezed_;
+  std::vector<Vec3> solved_velocity_;
+  SqueezeSolve last_solve_;
+  std::int64_t largest_iterations_ = 0;
 };
 
 }  // namespace thicket::physics

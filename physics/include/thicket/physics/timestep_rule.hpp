@@ -26,6 +26,9 @@ struct LubricationTimescaleInputs {
   double viscosity = 0.0;  // eta_f
   double gap_min = 0.0;    // h_min / abar
   bool log_squeeze = false;  // model `full`: the normal resistance at h_min includes X
+  // The squeeze is solved for (forces.lubrication.squeeze: implicit): tau_v no longer limits
+  // the step; `full`'s explicit shear and rotation resistances do.
+  bool implicit_squeeze = false;
 };
 
 // What sets the time scales: the smallest sphere, the stiffest and most damped interactions.
@@ -48,6 +51,10 @@ struct TimescaleInputs {
 // m_eff = m_i m_j/(m_i + m_j), resistance 6 pi eta (a_i a_j/(a_i + a_j))^2 / h_min (+ X for `full`).
 [[nodiscard]] double viscous_time(const SphereSpecies& first, const SphereSpecies& second,
                                   const LubricationTimescaleInputs& lubrication);
+// The time of the lubrication that stays explicit when the squeeze is implicit: for `full`,
+// min(m_eff/Y^A, I_i/Y^C_11, I_j/Y^C_11') at h_min (I = (2/5) m a^2); infinite for `normal`.
+[[nodiscard]] double explicit_lubrication_time(const SphereSpecies& first, const SphereSpecies& second,
+                                               const LubricationTimescaleInputs& lubrication);
 
 // docs/physics.md, "Time step" (m_eff = m_s/2, two small spheres):
 //   contact time t_c = pi sqrt(m_eff/k_n):            auto t_c/50,    limit t_c/10
