@@ -131,9 +131,11 @@ namespace thicket::physics {
 
 SqueezeSolve solve_squeeze(std::span<const SqueezedPair> pairs, std::span<const double> mass,
                            std::span<const Vec3> velocity, std::span<const Vec3> force, double dt, double tolerance,
-                           std::int64_t max_iterations, std::vector<Vec3>& solution) {
+                           std::int64_t max_iterations, std::vector<Vec3>& solution, std::span<const Vec3> guess) {
   const std::size_t n = mass.size();
-  if (velocity.size() != n || force.size() != n) throw std::invalid_argument("solve_squeeze: arrays of different sizes");
+  if (velocity.size() != n || force.size() != n || (!guess.empty() && guess.size() != n)) {
+    throw std::invalid_argument("solve_squeeze: arrays of different sizes");
+  }
   if (!(dt > 0.0) || !(tolerance > 0.0) || max_iterations < 1) {
     throw std::invalid_argument("solve_squeeze: need dt > 0, tolerance > 0 and max_iterations >= 1");
   }
@@ -155,7 +157,9 @@ SqueezeSolve solve_squeeze(std::span<const SqueezedPair> pairs, std::span<const 
   solver.setTolerance(tolerance);
   solver.setMaxIterations(static_cast<Eigen::Index>(max_iterations));
   solver.compute(a);
-  const Eigen::VectorXd change = solver.solveWithGuess(rhs, Eigen::VectorXd::Zero(rhs.size()));
+  Eigen::VectorXd start = Eigen::VectorXd::Zero(rhs.size());
+  for (std::size_t k = 0; k < guess.size(); ++k) start.segment<3>(3 * static_cast<Eigen::Index>(k)) = guess[k];
+  const Eigen::VectorXd change = solver.solveWithGuess(rhs, start);
   result.iterations = static_cast<std::int64_t>(solver.iterations());
   result.residual = solver.error();
   result.converged = solver.info() == Eigen::Success;

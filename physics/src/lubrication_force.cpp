@@ -7,6 +7,8 @@
 #include <tuple>
 
 #include "pair_ranges.hpp"
+#include "thicket/framework/state_reader.hpp"
+#include "thicket/framework/vector_datasets.hpp"
 #include "thicket/physics/pair_kernels.hpp"
 
 namespace thicket::physics {
@@ -328,8 +330,13 @@ void LubricationForce::add_implicit_forces(const ForceContext& context, Particle
   if (!implicit()) return;
   // Bounded: conjugate gradients end in at most 3N steps in exact arithmetic; far fewer here.
   constexpr std::int64_t max_iterations = 1000;
+  const bool guess = last_change_generation_ == context.pair_generation && last_change_.size() == particles.size();
   last_solve_ = solve_squeeze(squeezed_, particles.mass, particles.velocity, particles.force, context.timestep,
-                              parameters_.squeeze_tolerance, max_iterations, solved_velocity_);
+                              parameters_.squeeze_tolerance, max_iterations, solved_velocity_,
+                              guess ? std::span<const Vec3>(last_change_) : std::span<const Vec3>{});
+  last_change_.resize(particles.size());
+  for (std::size_t k = 0; k < particles.size(); ++k) last_change_[k] = solved_velocity_[k] - particles.velocity[k];
+  last_change_generation_ = context.pair_generation;
   largest_iterations_ = std::max(largest_iterations_, last_solve_.iterations);
   std::vector<LubricatedPair>& records = pairs_[1].front().value;
   for (std::size_t k = 0; k < squeezed_.size(); ++k) {
@@ -339,6 +346,23 @@ void LubricationForce::add_implicit_forces(const ForceContext& context, Particle
     particles.force[pair.j] -= force_on_i;
     records[k].force_on_i = force_on_i;
   }
+}
+
+void LubricationForce::write_checkpoint(Sink& state, const ParticleSystem& particles) const {
+  (void)particles;
+  if (!implicit()) return;
+  write_vectors(state, "squeeze_guess", last_change_);
+  write_value(state, "squeeze_guess_generation", last_change_generation_);
+  write_value(state, "squeeze_iterations_largest", largest_iterations_);
+  write_value(state, "squeeze_iterations_last", last_solve_.iterations);
+}
+
+void LubricationForce::read_checkpoint(const StateReader& state) {
+  if (!implicit()) return;
+  last_change_ = state.vectors("squeeze_guess");
+  last_change_generation_ = state.integer("squeeze_guess_generation");
+  largest_iterations_ = state.integer("squeeze_iterations_largest");
+  last_solve_.iterations = state.integer("squeeze_iterations_last");
 }
 
 std::vector<std::pair<std::string, double>> LubricationForce::figures() const {

@@ -41,6 +41,7 @@ thicket_add_cli_cases(cli_tests.py "" CASES ${cli_cases})
 thicket_add_cli_cases(continuation_tests.py "" CASES a_resumed_run_is_bitwise_the_uninterrupted_one
                       a_resumed_run_with_the_stiffness_rule_is_bitwise
                       a_resumed_multiple_timestep_run_is_bitwise
+                      a_resumed_implicit_squeeze_run_is_bitwise
                       each_stop_signal_ends_the_run_as_interrupted resume_refuses_what_it_cannot_continue
                       a_full_disk_fails_the_run_and_never_crashes
                       a_bad_restart_state_is_refused_at_particles_from)

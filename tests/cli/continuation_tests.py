@@ -197,6 +197,22 @@ def a_resumed_multiple_timestep_run_is_bitwise(ctx):
     check(not found, "the resumed run differs:\n" + "\n".join(found[:20]))
 
 
+def a_resumed_implicit_squeeze_run_is_bitwise(ctx):
+    """forces.lubrication.squeeze: implicit starts each solve from the last step's change: the
+    checkpoint carries it (and the iteration counts the summary reports), so a resumed run
+    solves, and ends, bitwise as the uninterrupted one."""
+    text = FULL_SCENE.format(stiffness="1.0e4", threads=1, strain=0.5).replace(
+        "lubrication: {model: normal, gap_min: 1.0e-2, gap_max: 0.05}",
+        "lubrication: {model: normal, gap_min: 1.0e-3, gap_max: 0.05, squeeze: implicit}")
+    check("squeeze: implicit" in text, "the scene did not take the implicit squeeze")
+    scene = ctx.scene("implicit.yaml", text)
+    ctx.run("run", scene, "-o", ctx.path("reference.h5"), "--quiet", "--summary", ctx.path("reference.yaml"))
+    stopped_and_resumed(ctx, scene, "stopped", signal.SIGINT)
+    found = differences(ctx.path("reference.h5"), ctx.path("stopped.h5"))
+    found += summary_differences(ctx.path("reference.yaml"), ctx.path("stopped.yaml"))
+    check(not found, "the resumed run differs:\n" + "\n".join(found[:20]))
+
+
 def each_stop_signal_ends_the_run_as_interrupted(ctx):
     """SIGINT, SIGTERM and SIGHUP: the run finishes its chunk, writes its observers' averages and
     its summary, says `interrupted` with the step and strain, and exits 128 + the signal."""

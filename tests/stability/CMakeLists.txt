@@ -8,7 +8,7 @@ set(thicket_stability_fast
     friction_small friction_large stiff_contacts gap_min_tiny stokes_small stokes_large size_ratio_4
     two_spheres two_spheres_packed)
 set(thicket_stability_long
-    friction_small_jamming friction_large_jamming gap_min_tiny_long stokes_small_long large_system)
+    friction_small_jamming friction_large_jamming gap_min_tiny_long gap_min_tiny_implicit stokes_small_long large_system)
 
 foreach(case IN LISTS thicket_stability_fast thicket_stability_long)
   add_test(NAME stability.${case}

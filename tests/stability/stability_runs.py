@@ -382,6 +382,18 @@ def gap_min_tiny(thicket, workdir, count=150, strain=0.006, preshear=(2.0, 5.0e-
     check_timestep("gap_min_tiny", summary, lubrication_step(0.1, 1.0e-5), "viscous time")
 
 
+def gap_min_tiny_implicit(thicket, workdir):
+    """gap_min = 1e-5 again, with the implicit squeeze (docs/physics.md, "The implicit squeeze"):
+    tau_v = 1.1e-7 now limits nothing and the contact's t_c/50 sets the step, 1e4 steps per
+    strain instead of 9e7, so the case observes as long a window as stokes_large (strain 10,
+    warm-up 2) where gap_min_tiny affords 0.006."""
+    scene = suspension(300, 0.50, 0.5, strain=10.0, warmup=2.0)
+    scene["forces"]["lubrication"]["gap_min"] = 1.0e-5
+    scene["forces"]["lubrication"]["squeeze"] = "implicit"
+    _, summary = stable_case(thicket, workdir, "gap_min_tiny_implicit", scene)
+    check_timestep("gap_min_tiny_implicit", summary, contact_step(0.1, 1.0e5), "contact time")
+
+
 def stokes_small(thicket, workdir, count=150, strain=0.05, preshear=(2.0, 5.0e-4)):
     """St = 1e-3: the auto step is 0.1 tau_v = 1.1e-7 (tau_v = St gap_min / 9), 9e6 steps per
     strain. The velocities relax to the 100x lighter inertia within the drag time

@@ -35,11 +35,13 @@ struct SqueezeSolve {
 // which is symmetric positive definite (M > 0, R = sum_pairs c (e_i - e_j)(e_i - e_j)^T (x) nn^T
 // positive semi-definite). Solved by conjugate gradients (Eigen's ConjugateGradient, matrix-free:
 // the product is one pass over the pairs) with the 3x3 diagonal blocks M_k + dt sum c nn^T as
-// preconditioner, to |residual| <= tolerance |dt (F + F_sq(v))|, starting from w = v.
-// Writes w into `solution` (resized to the particles).
+// preconditioner, to |residual| <= tolerance |dt (F + F_sq(v))|, starting from w - v = `guess`
+// (e.g. the last step's change: the velocities change little from one step to the next), or
+// from w = v when `guess` is empty. Writes w into `solution` (resized to the particles).
 SqueezeSolve solve_squeeze(std::span<const SqueezedPair> pairs, std::span<const double> mass,
                            std::span<const Vec3> velocity, std::span<const Vec3> force, double dt, double tolerance,
-                           std::int64_t max_iterations, std::vector<Vec3>& solution);
+                           std::int64_t max_iterations, std::vector<Vec3>& solution,
+                           std::span<const Vec3> guess = {});
 
 // The squeeze force on i of `pair` at the velocities `velocity`: -c (n . (v_i - v_j) + s) n.
 [[nodiscard]] inline Vec3 squeeze_force_on_i(const SqueezedPair& pair, std::span<const Vec3> velocity) {

@@ -74,8 +74,12 @@ class LubricationForce final : public ForceTerm, public TouchingPairRider {
   void begin_touching(const ForceContext& context, const ParticleSystem& particles, std::size_t threads) override;
   void add_touching(const ParticleSystem& particles, const TouchingPairGeometry& pair, Vec3* force, Vec3* torque,
                     int thread) override;
-  // No memory between steps (the pairs of an evaluation are found anew at the next).
+  // No memory between steps (the pairs of an evaluation are found anew at the next) but, with
+  // the implicit squeeze, the solve's first guess and its iteration counts, which the
+  // checkpoint carries so that a resumed run solves bitwise as the uninterrupted one.
   [[nodiscard]] bool resumable() const override { return true; }
+  void write_checkpoint(Sink& state, const ParticleSystem& particles) const override;
+  void read_checkpoint(const StateReader& state) override;
   // sigma^L = (1/V) sum_pairs sym(r_ij (x) F^L_i), the convention of ContactForce::add_stress.
   void add_stress(const ForceContext& context, const ParticleSystem& particles,
                   StressParts& stress) const override;
@@ -153,6 +157,10 @@ class LubricationForce final : public ForceTerm, public TouchingPairRider {
   // The implicit squeeze: its pairs (parallel to pairs_[1]'s one list), the solved velocities.
   std::vector<SqueezedPair> squeezed_;
   std::vector<Vec3> solved_velocity_;
+  // The last solve's w - v, the next one's first guess while the particles keep their order
+  // (until the next neighbour-list build, which reorders them).
+  std::vector<Vec3> last_change_;
+  std::int64_t last_change_generation_ = -1;
   SqueezeSolve last_solve_;
   std::int64_t largest_iterations_ = 0;
 };
