@@ -119,10 +119,10 @@ struct generic_product_impl<thicket::physics::squeeze_system::SqueezeOperator, R
   template <class Dest>
   static void scaleAndAddTo(Dest& dst, const thicket::physics::squeeze_system::SqueezeOperator& lhs, const Rhs& rhs,
                             const Scalar& alpha) {
-    const Eigen::VectorXd x = rhs;  // the solver's vectors are contiguous; an expression is evaluated once
-    Eigen::VectorXd y = Eigen::VectorXd::Zero(dst.size());
+    // The solver's vectors are contiguous: no copies (an expression is evaluated once by Ref).
+    const Eigen::Ref<const Eigen::VectorXd> x(rhs);
+    Eigen::Ref<Eigen::VectorXd> y(dst);
     lhs.add_product(x.data(), y.data(), alpha);
-    dst += y;
   }
 };
 }  // namespace Eigen::internal
