@@ -385,9 +385,11 @@ def gap_min_tiny(thicket, workdir, count=150, strain=0.006, preshear=(2.0, 5.0e-
 def gap_min_tiny_implicit(thicket, workdir):
     """gap_min = 1e-5 again, with the implicit squeeze (docs/physics.md, "The implicit squeeze"):
     tau_v = 1.1e-7 now limits nothing and the contact's t_c/50 sets the step, 1e4 steps per
-    strain instead of 9e7, so the case observes as long a window as stokes_large (strain 10,
-    warm-up 2) where gap_min_tiny affords 0.006."""
-    scene = suspension(300, 0.50, 0.5, strain=10.0, warmup=2.0)
+    strain instead of 9e7, so the case observes a window longer than stokes_large's (strain 12,
+    warm-up 4) where gap_min_tiny affords 0.006. From a fresh packing the stress still rises
+    slowly after strain 2 (eta_s 8.4 -> 9.7 over the halves of strain 2-10, +2.2 combined errors,
+    and the kinetic energy +2.9: close to the 3 allowed), hence the longer warm-up."""
+    scene = suspension(300, 0.50, 0.5, strain=12.0, warmup=4.0)
     scene["forces"]["lubrication"]["gap_min"] = 1.0e-5
     scene["forces"]["lubrication"]["squeeze"] = "implicit"
     _, summary = stable_case(thicket, workdir, "gap_min_tiny_implicit", scene)
