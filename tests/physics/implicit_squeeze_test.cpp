@@ -5,12 +5,14 @@
 #include <memory>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <Eigen/Cholesky>
 #include <gtest/gtest.h>
 
 #include "test_systems.hpp"
+#include "thicket/framework/simulation_error.hpp"
 #include "thicket/physics/dem_module.hpp"
 #include "thicket/physics/lubrication_force.hpp"
 
@@ -219,6 +221,37 @@ TEST(ImplicitSqueeze, TheRecordsAndTheForceAreTheSolvedSqueeze) {
     const double applied = -module.particles().force[0].dot(normal);
     EXPECT_GT(applied, 0.0);
     EXPECT_NEAR(near[0].normal_lubrication, applied, 1e-12 * applied);
+  }
+}
+
+TEST(ImplicitSqueeze, ASolveThatDoesNotConvergeStopsTheRunSayingWhatToChange) {
+  // A tolerance no solve reaches (1e-300 of the impulse, below round-off): the conjugate
+  // gradients stop unconverged, and the module's checks stop the run naming the step, the
+  // residual and the keys to change.
+  // A zigzag chain of six touching spheres of two sizes, so that round-off leaves a residual.
+  LubricationParameters parameters = implicit_squeeze();
+  parameters.squeeze_tolerance = 1e-300;
+  std::vector<ParticleSeed> seeds;
+  double x = 2.0;
+  for (std::uint64_t k = 0; k < 6; ++k) {
+    const double d = k % 2 == 0 ? 1.0 : 1.4;
+    if (k > 0) x += 0.5 * (d + (k % 2 == 0 ? 1.4 : 1.0)) * 0.98;
+    seeds.push_back(sphere(k, d, Vec3(x, 5.0 + (k % 2 == 0 ? 0.0 : 0.2), 5.0), Vec3(0.3 * static_cast<double>(k), 0.1, -0.2)));
+  }
+  std::vector<std::unique_ptr<ForceTerm>> terms;
+  terms.push_back(std::make_unique<LubricationForce>(parameters, 0.7));
+  DemOptions options;
+  options.timestep = 1e-4;
+  try {
+    // (The module's first evaluation, before any step, already solves.)
+    DemModule module(make_particles(seeds, 1.0), LeesEdwardsBox(Vec3(12, 10, 10), 0.0), std::move(terms), options);
+    module.advance(1);
+    FAIL() << "no SimulationError";
+  } catch (const SimulationError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("did not converge"), std::string::npos) << message;
+    EXPECT_NE(message.find("forces.lubrication.squeeze_tolerance"), std::string::npos) << message;
+    EXPECT_NE(message.find("step "), std::string::npos) << message;
   }
 }
 
