@@ -157,8 +157,9 @@ class LubricationForce final : public ForceTerm, public TouchingPairRider {
   // The implicit squeeze: its pairs (parallel to pairs_[1]'s one list), the solved velocities.
   std::vector<SqueezedPair> squeezed_;
   std::vector<Vec3> solved_velocity_;
-  // The last solve's w - v, the next one's first guess while the particles keep their order
-  // (until the next neighbour-list build, which reorders them).
+  // The last solve's w - v, the next one's first guess while the neighbour list is the same one
+  // (dropped at a build: conservative, since the particles keep their order through a run and a
+  // guess only costs or saves iterations).
   std::vector<Vec3> last_change_;
   std::int64_t last_change_generation_ = -1;
   SqueezeSolve last_solve_;
