@@ -378,7 +378,7 @@ void LubricationForce::check_bounds(const BlowUpGuard& guard, const ParticleSyst
   what << "the implicit squeeze's conjugate gradients did not converge: relative residual " << last_solve_.residual
        << " after " << last_solve_.iterations << " iterations, tolerance " << parameters_.squeeze_tolerance
        << "; lower integrator.timestep, or raise forces.lubrication.squeeze_tolerance";
-  guard.fail_with(what.str());
+  guard.fail(what.str());
 }
 
 std::vector<LubricatedPair> LubricationForce::pairs() const {

@@ -49,12 +49,11 @@ class BlowUpGuard {
   double check_measured_particles(const ParticleSystem& particles, const SimpleShearFlow& flow, double dt,
                                   double largest_fraction) const;
   void check_overlap(std::uint64_t id_i, std::uint64_t id_j, double overlap, double smaller_diameter) const;
-  // Stops the run with `what` (a term's own check, e.g. a solve that did not converge), naming
-  // the step, strain and time.
-  [[noreturn]] void fail_with(const std::string& what) const { fail(what); }
+  // Stops the run with `what` (also a term's own check, e.g. a solve that did not converge),
+  // naming the step, strain and time.
+  [[noreturn]] void fail(const std::string& what) const;
 
  private:
-  [[noreturn]] void fail(const std::string& what) const;
   BlowUpBounds bounds_;
   Clock clock_;
 };
