@@ -30,6 +30,11 @@ towards -gdot L_y/2 instead of the flow's -gdot/2 (see README.md), so for (b) an
 comparison with LAMMPS as is is information only, and LAMMPS is also run with that vorticity
 corrected by a constant torque per sphere (--lammps-vorticity; the timings use LAMMPS as is).
 
+--near-jamming: case (d), the converged near-jamming point of configs/paper-small (500 spheres,
+mu = 1e-4, phi = 0.64, k_n = 3e8, St 0.04, squeeze lubrication and drag) in both codes at
+multiples of thicket's auto step and thicket also with multiple time steps; each code's fastest
+run whose eta_s and Z agree with thicket's at its auto step, in strain units per wall second.
+
 --accuracy: the longer comparison on (c): both codes run the same strain window, each at its
 own time step (LAMMPS 1e-4, the largest it can stably use; thicket --thicket-dt), and the script
 reports eta_s, Z and the contact stress with error bars and strain units per wall-clock second.
@@ -96,12 +101,23 @@ class Case:
     log_terms: bool = False  # LAMMPS flaglog 1, thicket lubrication model `full`
 
 
+# (d): the converged near-jamming point of configs/paper-small (docs/reproduction.md): 500
+# spheres 1 : 1.4, mu = 1e-4 at its densest point phi = 0.64, St = rho gdot d^2/eta_f = 0.04,
+# k_n = 3e8 (what the stiffness rule held there, docs/reproduction/data/paper-small/point-0007),
+# gap_min 0.01, gap_max 0.1. The lubrication is the squeeze (`normal`, LAMMPS flaglog 0): the
+# two codes' log terms are not the same physics (lammps_input), so the scene keeps what both
+# compute alike. Pre-sheared with contacts + drag at thicket's contact step.
+NEAR_JAMMING = Scene(count=500, volume_fraction=0.64, density=0.04, shear_rate=1.0, stiffness=3.0e8,
+                     friction=1.0e-4, gap_min=0.01, gap_max=0.1, preshear_strain=1.0, preshear_dt=1.8e-6)
+
 CASES = {
     "a": Case("a", "dry contacts", drag=False, lubrication=False, dt=4.0e-4),
     "b": Case("b", "contacts + Stokes drag", drag=True, lubrication=False, dt=4.0e-4),
     "c": Case("c", "contacts + lubrication + drag", drag=True, lubrication=True, dt=1.0e-4),
     "clog": Case("clog", "contacts + lubrication with log terms + drag", drag=True, lubrication=True, dt=1.0e-4,
                  log_terms=True),
+    # dt: each code's largest step that runs stably and correctly (near_jamming_mode)
+    "d": Case("d", "near jamming: contacts + lubrication + drag", drag=True, lubrication=True, dt=0.0),
 }
 
 
@@ -191,8 +207,9 @@ def thicket_forces(scene, case):
     return forces
 
 
-def run_thicket(thicket, scene_dict, name, workdir, threads, overrides=()):
-    """Runs one thicket scene (overrides: KEY=VALUE for --set); returns (summary, output path)."""
+def run_thicket(thicket, scene_dict, name, workdir, threads, overrides=(), fatal=True):
+    """Runs one thicket scene (overrides: KEY=VALUE for --set); returns (summary, output path).
+    fatal=False: a run that fails or does not complete returns (None, reason) instead of exiting."""
     scene_path = workdir / f"{name}.yaml"
     output = workdir / f"{name}.h5"
     summary_path = workdir / f"{name}.summary.yaml"
@@ -207,9 +224,13 @@ def run_thicket(thicket, scene_dict, name, workdir, threads, overrides=()):
         command += ["--set", override]
     result = subprocess.run(command, env=env, capture_output=True, text=True)
     if result.returncode != 0:
+        if not fatal:
+            return None, (result.stderr.strip().splitlines() or ["exit %d" % result.returncode])[-1]
         sys.exit(f"thicket failed ({' '.join(command)}):\n{result.stdout}\n{result.stderr}")
     summary = yaml.safe_load(summary_path.read_text())
     if summary["run"]["status"] != "complete":
+        if not fatal:
+            return None, summary["run"]["status"]
         sys.exit(f"thicket run {name} did not complete: {summary['run']['status']}")
     return summary, output
 
@@ -490,8 +511,9 @@ def lammps_input(scene, case, start, steps, dt, sample_every=None, sample_file=N
 LOOP_TIME = re.compile(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms")
 
 
-def run_lammps(input_text, name, workdir, ranks):
-    """Runs one LAMMPS input with `ranks` MPI processes; returns (loop seconds, log text)."""
+def run_lammps(input_text, name, workdir, ranks, fatal=True):
+    """Runs one LAMMPS input with `ranks` MPI processes; returns (loop seconds, log text).
+    fatal=False: a run that fails returns (None, the last line of its log) instead of exiting."""
     input_path = workdir / f"{name}.in"
     log_path = workdir / f"{name}.log"
     input_path.write_text(input_text)
@@ -504,6 +526,8 @@ def run_lammps(input_text, name, workdir, ranks):
     env = dict(os.environ, OMP_NUM_THREADS="1")
     result = subprocess.run(command, cwd=workdir, env=env, capture_output=True, text=True)
     text = log_path.read_text() if log_path.is_file() else ""
+    if result.returncode != 0 and not fatal:
+        return None, (text.strip().splitlines() or ["exit %d" % result.returncode])[-1]
     if result.returncode != 0:
         sys.exit(f"LAMMPS failed ({' '.join(command)}):\n{result.stdout}\n{result.stderr}\n"
                  f"{text[-3000:]}")
@@ -652,7 +676,8 @@ def time_case(args, scene, case, start, threads, rep, workdir):
 LAMMPS_VARIANTS = {"as-is": ("lammps",), "corrected": ("lammps_corrected",),
                    "both": ("lammps", "lammps_corrected")}
 CODE_LABELS = {"thicket": "thicket", "lammps": "LAMMPS",
-               "lammps_corrected": "LAMMPS, vorticity corrected"}
+               "lammps_corrected": "LAMMPS, vorticity corrected",
+               "thicket_multiple_timestep": "thicket, multiple time steps (contacts on substeps)"}
 
 
 def lammps_codes(args, case):
@@ -953,6 +978,128 @@ def accuracy_mode(args, scene, start, workdir):
     write_results(lines, payload, "-accuracy")
 
 
+def thicket_auto_timestep(args, scene, case, start, workdir):
+    """The step thicket's rule takes on the scene with the safety of configs/paper-small's
+    `accuracy: balanced` (5: t_c/10 where the contacts set it), without adapting."""
+    scene_dict = thicket_scene(scene, case, start.h5, 1, 1.0)
+    scene_dict["integrator"] = {"timestep": "auto", "safety": 5.0}
+    summary, _ = run_thicket(args.thicket, scene_dict, "d_auto_step_thicket", workdir, 1, args.thicket_set)
+    return float(summary["run"]["dt"])
+
+
+def near_jamming_mode(args, scene, start, workdir):
+    """(d): each code at multiples of thicket's auto step, over the same strain window from the
+    same start; a run counts if it completes and its eta_s and Z agree (2 combined standard
+    errors) with thicket's at its own auto step, the reference; each code's largest step that
+    counts is compared in strain units per wall-clock second."""
+    case = CASES["d"]
+    dt_auto = thicket_auto_timestep(args, scene, case, start, workdir)
+    multiples = [float(m) for m in args.near_multiples.split(",") if m]
+    log(f"\n(d) near jamming: thicket's auto step {dt_auto:.4g}; both codes at {multiples} x it, strain "
+        f"{args.near_strain} (means after {args.near_warmup}), sampled every {args.sample_strain}")
+    rows = []
+    reference = None
+    for multiple in multiples:
+        dt = multiple * dt_auto
+        steps = int(round(args.near_strain / (scene.shear_rate * dt)))
+        for code in ("thicket", "lammps_corrected"):
+            name = f"d_x{multiple:g}_{code}"
+            if code == "thicket":
+                summary, output = run_thicket(args.thicket,
+                                              thicket_scene(scene, case, start.h5, steps, dt, args.sample_strain),
+                                              name, workdir, 1, args.thicket_set, fatal=False)
+                window = None if summary is None else thicket_window(output, summary, scene).average(args.near_warmup)
+                failure = output if summary is None else None
+            else:
+                every = max(1, int(round(args.sample_strain / (scene.shear_rate * dt))))
+                sample_file = workdir / f"{name}.samples"
+                seconds, text = run_lammps(lammps_input(scene, case, start, steps, dt, every, sample_file,
+                                                        corrected_vorticity=True), name, workdir, 1, fatal=False)
+                window = None
+                failure = text if seconds is None else None
+                if seconds is not None:
+                    window = lammps_window(sample_file, seconds, steps, dt, scene, case).average(args.near_warmup)
+                    if not all(math.isfinite(window.stats[q][0]) for q in ("eta_s", "Z")):
+                        window, failure = None, "not finite"
+            row = {"code": code, "multiple": multiple, "dt": dt, "steps": steps, "failure": failure}
+            if window is not None:
+                row.update({"wall_seconds": window.wall_seconds,
+                            "strain_per_second": args.near_strain / window.wall_seconds,
+                            **{q: list(window.stats[q]) for q in ("eta_s", "Z", "sxy_contact")}})
+                if code == "thicket" and multiple == 1.0:
+                    reference = row
+            rows.append(row)
+            log(f"  {CODE_LABELS[code]} at {multiple:g} x: " +
+                (f"failed ({failure})" if window is None else
+                 f"eta_s {fmt_stat(window.stats['eta_s'])}, Z {fmt_stat(window.stats['Z'])}, "
+                 f"{window.wall_seconds:.1f} s"))
+    if args.near_multiple_timestep:
+        # thicket's own lever, which LAMMPS lacks: the contacts on substeps of its auto step, the
+        # rest once per (auto) step (docs/physics.md, "Multiple time steps").
+        scene_dict = thicket_scene(scene, case, start.h5, 1, 1.0, args.sample_strain)
+        scene_dict["integrator"] = {"timestep": "auto", "safety": 5.0, "multiple_timestep": {"inner": "contact"}}
+        scene_dict["run"] = {"strain": args.near_strain}
+        summary, output = run_thicket(args.thicket, scene_dict, "d_multiple_timestep_thicket", workdir, 1,
+                                      args.thicket_set, fatal=False)
+        row = {"code": "thicket_multiple_timestep", "multiple": None, "dt": None, "steps": None,
+               "failure": output if summary is None else None}
+        if summary is not None:
+            window = thicket_window(output, summary, scene).average(args.near_warmup)
+            row.update({"dt": float(summary["run"]["dt"]), "steps": summary["run"]["steps"],
+                        "wall_seconds": window.wall_seconds,
+                        "strain_per_second": args.near_strain / window.wall_seconds,
+                        **{q: list(window.stats[q]) for q in ("eta_s", "Z", "sxy_contact")}})
+            row["multiple"] = row["dt"] / dt_auto
+        rows.append(row)
+        log(f"  thicket, multiple time steps: " + (f"failed ({row['failure']})" if summary is None else
+            f"eta_s {fmt_stat(window.stats['eta_s'])}, Z {fmt_stat(window.stats['Z'])}, {window.wall_seconds:.1f} s"))
+    if reference is None:
+        sys.exit("(d): thicket at its own auto step did not complete; no reference")
+    for row in rows:
+        row["counts"] = row["failure"] is None and all(
+            agree(reference[q][0], reference[q][1], row[q][0], row[q][1]) for q in ("eta_s", "Z"))
+    best = {}
+    for code in ("thicket", "lammps_corrected"):
+        # thicket's best of its single step and its multiple time steps: the fastest that counts
+        counted = [r for r in rows if r["code"].startswith(code) and r["counts"]]
+        if counted:
+            best[code] = max(counted, key=lambda r: r["strain_per_second"])
+    lines = header(args, scene, "near jamming, (d)")
+    lines += ["## (d) near jamming: strain units per wall-clock second, each code at its largest correct step", "",
+              f"Both codes at multiples of thicket's auto step dt_auto = {dt_auto:.4g} (the rule's step at "
+              "configs/paper-small's safety 5: t_c/10 here), strain "
+              f"{args.near_strain} from the same start, means after strain {args.near_warmup}, sampled every "
+              f"{args.sample_strain} (in the timed loop of both), ± blocked standard errors. A run counts "
+              "(`yes`) if it completes and its eta_s and Z agree within 2 combined standard errors with "
+              "thicket's at dt_auto (the reference; its own step is validated against t_c/25 in "
+              "docs/speed-accuracy.md, \"The step\"). LAMMPS with its drag torque's vorticity corrected "
+              "(the same physics; see below).", "",
+              "| code | dt / dt_auto | dt | eta_s | Z | contact sigma_xy | wall s | strain / wall s | counts |",
+              "|---|---:|---:|---:|---:|---:|---:|---:|---|"]
+    for row in rows:
+        label = CODE_LABELS[row["code"]]
+        if row["failure"] is not None:
+            lines.append(f"| {label} | {row['multiple'] or 0:g} | {row['dt'] or 0:.3g} | "
+                         f"failed: {row['failure'][:80]} | | | | | no |")
+            continue
+        lines.append(f"| {label} | {row['multiple']:g} | {row['dt']:.3g} | " +
+                     " | ".join(fmt_stat(row[q]) for q in ("eta_s", "Z", "sxy_contact")) +
+                     f" | {row['wall_seconds']:.1f} | {row['strain_per_second']:.3g} | "
+                     f"{'yes' if row['counts'] else '**no**'} |")
+    if len(best) == 2:
+        ratio = best["thicket"]["strain_per_second"] / best["lammps_corrected"]["strain_per_second"]
+        lines += ["", f"**thicket / LAMMPS, each at its fastest run that counts: {ratio:.2f}** "
+                      f"({CODE_LABELS[best['thicket']['code']]} at {best['thicket']['multiple']:.3g} x, LAMMPS at "
+                      f"{best['lammps_corrected']['multiple']:g} x dt_auto; the issue's goal: >= 10)."]
+    else:
+        ratio = None
+        lines += ["", "No ratio: a code has no run that counts (" +
+                  ", ".join(c for c in ("thicket", "lammps_corrected") if c not in best) + ")."]
+    lines += ["", VORTICITY_NOTE.format(ly=start.ly), f"\nload average at the end: {load_average()}"]
+    print("\n" + "\n".join(lines))
+    write_results(lines, {"dt_auto": dt_auto, "rows": rows, "ratio": ratio}, "-near-jamming")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--thicket", help="thicket binary (default: $THICKET, else build/release/bin/thicket, "
@@ -986,6 +1133,16 @@ def main():
     parser.add_argument("--accuracy-strain", type=float, default=5.0, help="strain window of --accuracy")
     parser.add_argument("--accuracy-warmup", type=float, default=1.0, help="warm-up of --accuracy")
     parser.add_argument("--accuracy-threads", default="1", help="thread / rank counts of --accuracy")
+    parser.add_argument("--near-jamming", action="store_true",
+                        help="case (d): the converged near-jamming point of configs/paper-small, each code at "
+                             "its largest step that runs stably and correctly (its own work directory: "
+                             "<workdir>/near-jamming)")
+    parser.add_argument("--near-multiples", default="1,2,3",
+                        help="(d): the steps tried, in multiples of thicket's auto step (default 1,2,3)")
+    parser.add_argument("--near-strain", type=float, default=3.0, help="(d): the strain window (default 3)")
+    parser.add_argument("--no-near-multiple-timestep", dest="near_multiple_timestep", action="store_false",
+                        help="(d): leave out thicket's run with multiple time steps")
+    parser.add_argument("--near-warmup", type=float, default=0.5, help="(d): the warm-up within it (default 0.5)")
     parser.add_argument("--lammps-vorticity", choices=sorted(LAMMPS_VARIANTS), default="both",
                         help="LAMMPS in the physics check of (b), (c) and in --accuracy: as is, with its "
                              "drag torque's vorticity corrected to gdot/2, or both (default)")
@@ -996,14 +1153,16 @@ def main():
     args.started = datetime.datetime.now().isoformat(timespec="minutes")
     args.load_at_start = load_average()
 
-    scene = Scene()
+    scene = NEAR_JAMMING if args.near_jamming else Scene()
     ensure_lammps()
     args.thicket = resolve_thicket(args.thicket)
-    workdir = args.workdir.resolve()
+    workdir = args.workdir.resolve() / ("near-jamming" if args.near_jamming else "")
     workdir.mkdir(parents=True, exist_ok=True)
     log(f"thicket: {args.thicket}\nLAMMPS: {lammps_version()}\nwork directory: {workdir}")
     start = prepare_start(args.thicket, scene, workdir, args.fresh_start)
-    if args.accuracy:
+    if args.near_jamming:
+        near_jamming_mode(args, scene, start, workdir)
+    elif args.accuracy:
         accuracy_mode(args, scene, start, workdir)
     else:
         benchmark_mode(args, scene, start, workdir)
