@@ -1,0 +1,119 @@
+#!/usr/bin/python3
+"""Two runs of (some of) the same sweep points, point by point: the cost and the numbers.
+
+    bench/sweeps/compare_sweeps.py A B [--kind-from K] [--markdown]
+
+A and B: a sweep's results folder (its index.yaml) or a folder of summaries with an index.yaml
+(docs/reproduction/data/paper-small). Points are matched by what they set (friction, volume
+fraction, critical load; keys under `integrator.` are the numerical choice and ignored), so B may
+hold a subset of A's points. For each matched point: B's mean against A's for eta_s, Z, Z within
+h_min, <theta^2> and the mobilized fraction, in units of the two blocked standard errors combined
+(the C++ BlockedMean of the run summaries); and the wall time and steps of both, summed by point
+kind: far, mid and near by the k_n the stiffness rule held in K (default A): below 2e6, below
+3.5e7, above (docs/reproduction.md, "What it costs"). Each point runs on one thread, so with
+`--jobs 2` on two cores its wall time is its CPU time (two runs sharing the cores' floating-point
+units: docs/benchmarks.md).
+"""
+import argparse
+import math
+from pathlib import Path
+
+import yaml
+
+QUANTITIES = [("rheology", "eta_s"), ("coordination", "Z"), ("coordination", "Z_within_gap_min"),
+              ("force_distribution", "theta_second_moment"), ("mobilization", "mobilized_fraction")]
+KINDS = ("far", "mid", "near")
+
+
+def load(folder):
+    """{point key: (set, summary)} of the complete points of a results folder."""
+    folder = Path(folder)
+    index = yaml.safe_load((folder / "index.yaml").read_text())
+    points = {}
+    for point in index["points"]:
+        path = folder / point["summary"]
+        if point.get("status") != "complete" or not path.is_file():
+            continue
+        key = tuple(sorted((k, v) for k, v in point["set"].items() if not k.startswith("integrator.")))
+        points[key] = (point["set"], yaml.safe_load(path.read_text()))
+    return points
+
+
+def kind(summary):
+    stiffness = float(summary["physics"]["contact_stiffness"])
+    return "far" if stiffness < 2e6 else "mid" if stiffness < 3.5e7 else "near"
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("a")
+    parser.add_argument("b")
+    parser.add_argument("--kind-from", help="results whose k_n sorts the points into kinds (default: A)")
+    parser.add_argument("--markdown", action="store_true", help="tables in Markdown")
+    args = parser.parse_args()
+    a, b = load(args.a), load(args.b)
+    kinds_from = load(args.kind_from) if args.kind_from else a
+    common = [key for key in a if key in b]
+    print(f"{len(common)} points in both ({len(a)} in A, {len(b)} in B)\n")
+    rows = []
+    for q in QUANTITIES:
+        beyond, worst = 0, (0.0, "")
+        compared = 0
+        for key in common:
+            qa = a[key][1].get(q[0], {}).get(q[1])
+            qb = b[key][1].get(q[0], {}).get(q[1])
+            if qa is None or qb is None:
+                continue
+            error = math.hypot(qa["stderr"], qb["stderr"])
+            if not error > 0:
+                continue
+            compared += 1
+            z = (qb["mean"] - qa["mean"]) / error
+            beyond += abs(z) > 2
+            if abs(z) >= abs(worst[0]):
+                worst = (z, f"{dict(key)}: {qa['mean']:.4g} +- {qa['stderr']:.2g} -> "
+                            f"{qb['mean']:.4g} +- {qb['stderr']:.2g}")
+        rows.append((".".join(q), compared, beyond, worst))
+    if args.markdown:
+        print("| quantity | points compared | beyond 2 sigma | largest difference (sigma) | at |")
+        print("|---|---:|---:|---:|---|")
+        for name, compared, beyond, (z, where) in rows:
+            print(f"| {name} | {compared} | {beyond} | {z:+.2f} | {where} |")
+    else:
+        for name, compared, beyond, (z, where) in rows:
+            print(f"{name}: {compared} compared, {beyond} beyond 2 sigma; largest {z:+.2f} sigma at {where}")
+    totals = {k: [0, 0.0, 0.0, 0, 0] for k in KINDS}
+    for key in common:
+        sa, sb = a[key][1], b[key][1]
+        entry = totals[kind(kinds_from[key][1] if key in kinds_from else sa)]
+        entry[0] += 1
+        entry[1] += sa["run"]["wall_seconds"]
+        entry[2] += sb["run"]["wall_seconds"]
+        entry[3] += sa["run"]["steps"]
+        entry[4] += sb["run"]["steps"]
+    print()
+    header = ["kind", "points", "A s", "B s", "B/A", "A s per point", "B s per point", "A steps", "B steps"]
+    lines = []
+    all_a = all_b = 0.0
+    for k in KINDS:
+        n, wa, wb, na, nb = totals[k]
+        if n == 0:
+            continue
+        all_a, all_b = all_a + wa, all_b + wb
+        lines.append([k, str(n), f"{wa:.0f}", f"{wb:.0f}", f"{wb / wa:.2f}", f"{wa / n:.0f}", f"{wb / n:.0f}",
+                      f"{na:.3g}", f"{nb:.3g}"])
+    lines.append(["all", str(len(common)), f"{all_a:.0f}", f"{all_b:.0f}",
+                  f"{all_b / all_a:.2f}" if all_a else "-", "", "", "", ""])
+    if args.markdown:
+        print("| " + " | ".join(header) + " |")
+        print("|" + "---|" * len(header))
+        for line in lines:
+            print("| " + " | ".join(line) + " |")
+    else:
+        print("  ".join(f"{h:>13}" for h in header))
+        for line in lines:
+            print("  ".join(f"{c:>13}" for c in line))
+
+
+if __name__ == "__main__":
+    main()
