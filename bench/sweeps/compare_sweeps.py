@@ -1,20 +1,21 @@
 #!/usr/bin/python3
 """Two runs of (some of) the same sweep points, point by point: the cost and the numbers.
 
-    bench/sweeps/compare_sweeps.py A B [--kind-from K] [--markdown]
+    bench/sweeps/compare_sweeps.py A B [--kinds-from a|b] [--markdown] [--export-a F] [--export-b F]
 
-A and B: a sweep's results folder (its index.yaml) or a folder of summaries with an index.yaml
-(docs/reproduction/data/paper-small). Points are matched by what they set (friction, volume
+A and B: a sweep's results folder (its index.yaml), a folder of summaries with an index.yaml
+(docs/reproduction/data/paper-small), or a .json that --export wrote of one. Points are matched by what they set (friction, volume
 fraction, critical load; keys under `integrator.` are the numerical choice and ignored), so B may
 hold a subset of A's points. For each matched point: B's mean against A's for eta_s, Z, Z within
 h_min, <theta^2> and the mobilized fraction, in units of the two blocked standard errors combined
 (the C++ BlockedMean of the run summaries); and the wall time and steps of both, summed by point
-kind: far, mid and near by the k_n the stiffness rule held in K (default A): below 2e6, below
+kind: far, mid and near by the k_n the stiffness rule held in A (or B): below 2e6, below
 3.5e7, above (docs/reproduction.md, "What it costs"). Each point runs on one thread, so with
 `--jobs 2` on two cores its wall time is its CPU time (two runs sharing the cores' floating-point
 units: docs/benchmarks.md).
 """
 import argparse
+import json
 import math
 from pathlib import Path
 
@@ -25,9 +26,24 @@ QUANTITIES = [("rheology", "eta_s"), ("coordination", "Z"), ("coordination", "Z_
 KINDS = ("far", "mid", "near")
 
 
-def load(folder):
-    """{point key: (set, summary)} of the complete points of a results folder."""
-    folder = Path(folder)
+def summary_extract(summary):
+    """What this script reads of a summary: the quantities, k_n, the run's wall time and steps."""
+    extract = {"physics": {"contact_stiffness": float(summary["physics"]["contact_stiffness"])},
+               "run": {"wall_seconds": summary["run"]["wall_seconds"], "steps": summary["run"]["steps"]}}
+    for section, name in QUANTITIES:
+        value = summary.get(section, {}).get(name)
+        if value is not None:
+            extract.setdefault(section, {})[name] = {"mean": value["mean"], "stderr": value["stderr"]}
+    return extract
+
+
+def load(source):
+    """{point key: (set, summary)} of the complete points of a results folder, or of a file that
+    --export wrote."""
+    if str(source).endswith(".json"):
+        return {tuple(sorted((k, v) for k, v in point["set"].items())): (point["set"], point["summary"])
+                for point in json.loads(Path(source).read_text())["points"]}
+    folder = Path(source)
     index = yaml.safe_load((folder / "index.yaml").read_text())
     points = {}
     for point in index["points"]:
@@ -48,11 +64,25 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("a")
     parser.add_argument("b")
-    parser.add_argument("--kind-from", help="results whose k_n sorts the points into kinds (default: A)")
+    parser.add_argument("--kinds-from", choices=("a", "b"), default="a",
+                        help="the set whose k_n sorts the points into kinds (default a)")
     parser.add_argument("--markdown", action="store_true", help="tables in Markdown")
+    parser.add_argument("--per-point", action="store_true",
+                        help="also a Markdown table of every matched point: k_n, Z, Z within h_min, eta_s, seconds")
+    parser.add_argument("--export-a", metavar="FILE.json",
+                        help="also write what the comparison reads of A, per point (the data a committed table "
+                             "is redrawn from)")
+    parser.add_argument("--export-b", metavar="FILE.json", help="the same of B")
     args = parser.parse_args()
     a, b = load(args.a), load(args.b)
-    kinds_from = load(args.kind_from) if args.kind_from else a
+    for path, points in ((args.export_a, a), (args.export_b, b)):
+        if not path:
+            continue
+        lines = [json.dumps({"set": {k: v for k, v in key}, "summary": summary_extract(summary)}, separators=(",", ":"))
+                 for key, (_, summary) in points.items()]
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+        Path(path).write_text('{"points": [\n' + ",\n".join(lines) + "\n]}\n")
+    kinds_from = a if args.kinds_from == "a" else b
     common = [key for key in a if key in b]
     print(f"{len(common)} points in both ({len(a)} in A, {len(b)} in B)\n")
     rows = []
@@ -82,10 +112,25 @@ def main():
     else:
         for name, compared, beyond, (z, where) in rows:
             print(f"{name}: {compared} compared, {beyond} beyond 2 sigma; largest {z:+.2f} sigma at {where}")
+    if args.per_point:
+        print("\n| mu | phi | k_n held: A, B | Z | Z within h_min | eta_s | s: A, B |")
+        print("|---:|---:|---|---|---|---|---|")
+        for key in common:
+            sa, sb = a[key][1], b[key][1]
+            point = dict(key)
+
+            def cell(section, name, form):
+                qa, qb = sa[section][name], sb[section][name]
+                z = (qb["mean"] - qa["mean"]) / math.hypot(qa["stderr"], qb["stderr"])
+                return f"{qa['mean']:{form}} -> {qb['mean']:{form}} ({z:+.1f})"
+            print(f"| {point['forces.contact.friction']:g} | {point['volume_fraction']:g} | "
+                  f"{float(sa['physics']['contact_stiffness']):.2g}, {float(sb['physics']['contact_stiffness']):.2g} | "
+                  f"{cell('coordination', 'Z', '.3f')} | {cell('coordination', 'Z_within_gap_min', '.3f')} | "
+                  f"{cell('rheology', 'eta_s', '.4g')} | {sa['run']['wall_seconds']:.0f}, {sb['run']['wall_seconds']:.0f} |")
     totals = {k: [0, 0.0, 0.0, 0, 0] for k in KINDS}
     for key in common:
         sa, sb = a[key][1], b[key][1]
-        entry = totals[kind(kinds_from[key][1] if key in kinds_from else sa)]
+        entry = totals[kind(kinds_from[key][1])]
         entry[0] += 1
         entry[1] += sa["run"]["wall_seconds"]
         entry[2] += sb["run"]["wall_seconds"]

@@ -87,4 +87,5 @@ thicket_add_cli_cases(committed_results_tests.py "committed_results." CASES
                       hard_sphere_study_tables_are_what_its_data_makes
                       multiple_timestep_tables_are_what_their_data_makes
                       reproduction_tables_are_what_its_data_makes low_stokes_tables_are_what_their_data_makes
-                      finite_size_tables_are_what_their_data_makes)
+                      finite_size_tables_are_what_their_data_makes
+                      sweep_cost_tables_are_what_their_data_makes)

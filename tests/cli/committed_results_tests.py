@@ -13,6 +13,7 @@ redrawing), fails here.
 import json
 import math
 import os
+import re
 import subprocess
 
 import case_runner
@@ -116,6 +117,29 @@ def finite_size_tables_are_what_their_data_makes(ctx):
     redraw_reproduction(ctx, "finite-size/n1872", "paper-small-finite-size", names=["table1.md"])
     redraw_reproduction(ctx, "finite-size/n500", ["paper-small", "paper-small-low-stokes"],
                         same_points_as="paper-small-finite-size", names=["table1.md"])
+
+
+def sweep_cost_tables_are_what_their_data_makes(ctx):
+    """bench/sweeps/results/<date>.md: every `compare_sweeps.py ... --markdown` command it quotes,
+    run on the committed data (<date>/*.json), prints exactly the tables that follow the command."""
+    results = os.path.join(ctx.source, "bench", "sweeps", "results")
+    pages = sorted(name for name in os.listdir(results) if name.endswith(".md"))
+    check(pages, f"no results page in {results}")
+    quoted = 0
+    for page in pages:
+        with open(os.path.join(results, page)) as f:
+            text = f.read()
+        for match in re.finditer(r"`bench/sweeps/compare_sweeps\.py ([^`]*)`:\n\n", text):
+            arguments = match.group(1).split()
+            result = subprocess.run(["/usr/bin/python3", os.path.join(ctx.source, "bench", "sweeps", "compare_sweeps.py"),
+                                     *arguments], capture_output=True, text=True, timeout=120, cwd=ctx.source)
+            check(result.returncode == 0, result.stdout + result.stderr)
+            tables = result.stdout[result.stdout.index("| "):].rstrip("\n")
+            following = text[match.end():match.end() + len(tables)]
+            check(following == tables, f"{page}: the tables after `compare_sweeps.py {match.group(1)}` are not what "
+                                       f"it prints on the committed data:\n{tables}")
+            quoted += 1
+    check(quoted > 0, "no compare_sweeps.py command quoted in bench/sweeps/results")
 
 
 def redraw_reproduction(ctx, tables, data_sets, instead=None, same_points_as=None,
