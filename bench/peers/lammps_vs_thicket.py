@@ -751,7 +751,7 @@ def one_step_check(args, scene, case, start, workdir):
 VORTICITY_NOTE = ("LAMMPS lubricate/poly subtracts the vorticity as omega_z += h_rate[5]/2 with "
                   "h_rate[5] = gdot L_y (the tilt rate), so its drag torque drives the spheres "
                   "towards omega_z = -gdot L_y/2, L_y = {ly:.2f} times the flow's -gdot/2 that "
-                  "thicket uses: as is, (b) and (c) are not the same physics in the rotation, and "
+                  "thicket uses: as is, (b), (c) and (d) are not the same physics in the rotation, and "
                   "their Z and stresses are compared for information only. \"LAMMPS, vorticity "
                   "corrected\" adds the constant torque 4 pi eta_f a^3 gdot (L_y - 1) z per sphere "
                   "(a fixed point dipole in fix efield), which makes LAMMPS's drag torque "
