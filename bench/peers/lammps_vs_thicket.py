@@ -978,13 +978,29 @@ def accuracy_mode(args, scene, start, workdir):
     write_results(lines, payload, "-accuracy")
 
 
+# The step rule's safety of configs/paper-small's `accuracy: balanced` (t_c/10 where the
+# contacts set the step), which (d)'s thicket runs at `timestep: auto` take.
+PAPER_SMALL_SAFETY = 5.0
+
+
 def thicket_auto_timestep(args, scene, case, start, workdir):
-    """The step thicket's rule takes on the scene with the safety of configs/paper-small's
-    `accuracy: balanced` (5: t_c/10 where the contacts set it), without adapting."""
+    """The step thicket's rule takes on the scene at PAPER_SMALL_SAFETY, without adapting."""
     scene_dict = thicket_scene(scene, case, start.h5, 1, 1.0)
-    scene_dict["integrator"] = {"timestep": "auto", "safety": 5.0}
+    scene_dict["integrator"] = {"timestep": "auto", "safety": PAPER_SMALL_SAFETY}
     summary, _ = run_thicket(args.thicket, scene_dict, "d_auto_step_thicket", workdir, 1, args.thicket_set)
     return float(summary["run"]["dt"])
+
+
+def near_jamming_row(args, code, multiple, dt, steps, window, failure, label):
+    """One run of (d) as its table row (window None: it failed, for `failure`), logged."""
+    row = {"code": code, "multiple": multiple, "dt": dt, "steps": steps, "failure": failure}
+    if window is not None:
+        row.update({"wall_seconds": window.wall_seconds, "strain_per_second": args.near_strain / window.wall_seconds,
+                    **{q: list(window.stats[q]) for q in ("eta_s", "Z", "sxy_contact")}})
+    log(f"  {CODE_LABELS[code]} {label}: " +
+        (f"failed ({failure})" if window is None else
+         f"eta_s {fmt_stat(window.stats['eta_s'])}, Z {fmt_stat(window.stats['Z'])}, {window.wall_seconds:.1f} s"))
+    return row
 
 
 def near_jamming_mode(args, scene, start, workdir):
@@ -1021,38 +1037,26 @@ def near_jamming_mode(args, scene, start, workdir):
                     window = lammps_window(sample_file, seconds, steps, dt, scene, case).average(args.near_warmup)
                     if not all(math.isfinite(window.stats[q][0]) for q in ("eta_s", "Z")):
                         window, failure = None, "not finite"
-            row = {"code": code, "multiple": multiple, "dt": dt, "steps": steps, "failure": failure}
-            if window is not None:
-                row.update({"wall_seconds": window.wall_seconds,
-                            "strain_per_second": args.near_strain / window.wall_seconds,
-                            **{q: list(window.stats[q]) for q in ("eta_s", "Z", "sxy_contact")}})
-                if code == "thicket" and multiple == 1.0:
-                    reference = row
+            row = near_jamming_row(args, code, multiple, dt, steps, window, failure, f"at {multiple:g} x")
+            if window is not None and code == "thicket" and multiple == 1.0:
+                reference = row
             rows.append(row)
-            log(f"  {CODE_LABELS[code]} at {multiple:g} x: " +
-                (f"failed ({failure})" if window is None else
-                 f"eta_s {fmt_stat(window.stats['eta_s'])}, Z {fmt_stat(window.stats['Z'])}, "
-                 f"{window.wall_seconds:.1f} s"))
     if args.near_multiple_timestep:
         # thicket's own lever, which LAMMPS lacks: the contacts on substeps of its auto step, the
         # rest once per (auto) step (docs/physics.md, "Multiple time steps").
         scene_dict = thicket_scene(scene, case, start.h5, 1, 1.0, args.sample_strain)
-        scene_dict["integrator"] = {"timestep": "auto", "safety": 5.0, "multiple_timestep": {"inner": "contact"}}
+        scene_dict["integrator"] = {"timestep": "auto", "safety": PAPER_SMALL_SAFETY,
+                                    "multiple_timestep": {"inner": "contact"}}
         scene_dict["run"] = {"strain": args.near_strain}
         summary, output = run_thicket(args.thicket, scene_dict, "d_multiple_timestep_thicket", workdir, 1,
                                       args.thicket_set, fatal=False)
-        row = {"code": "thicket_multiple_timestep", "multiple": None, "dt": None, "steps": None,
-               "failure": output if summary is None else None}
-        if summary is not None:
-            window = thicket_window(output, summary, scene).average(args.near_warmup)
-            row.update({"dt": float(summary["run"]["dt"]), "steps": summary["run"]["steps"],
-                        "wall_seconds": window.wall_seconds,
-                        "strain_per_second": args.near_strain / window.wall_seconds,
-                        **{q: list(window.stats[q]) for q in ("eta_s", "Z", "sxy_contact")}})
-            row["multiple"] = row["dt"] / dt_auto
-        rows.append(row)
-        log(f"  thicket, multiple time steps: " + (f"failed ({row['failure']})" if summary is None else
-            f"eta_s {fmt_stat(window.stats['eta_s'])}, Z {fmt_stat(window.stats['Z'])}, {window.wall_seconds:.1f} s"))
+        if summary is None:
+            rows.append(near_jamming_row(args, "thicket_multiple_timestep", None, None, None, None, output, "(auto)"))
+        else:
+            dt = float(summary["run"]["dt"])
+            rows.append(near_jamming_row(args, "thicket_multiple_timestep", dt / dt_auto, dt, summary["run"]["steps"],
+                                         thicket_window(output, summary, scene).average(args.near_warmup), None,
+                                         "(auto)"))
     if reference is None:
         sys.exit("(d): thicket at its own auto step did not complete; no reference")
     for row in rows:

@@ -55,6 +55,11 @@ def load(source):
     return points
 
 
+def difference(qa, qb):
+    """B's mean minus A's in units of their combined standard errors."""
+    return (qb["mean"] - qa["mean"]) / math.hypot(qa["stderr"], qb["stderr"])
+
+
 def kind(summary):
     stiffness = float(summary["physics"]["contact_stiffness"])
     return "far" if stiffness < 2e6 else "mid" if stiffness < 3.5e7 else "near"
@@ -94,11 +99,10 @@ def main():
             qb = b[key][1].get(q[0], {}).get(q[1])
             if qa is None or qb is None:
                 continue
-            error = math.hypot(qa["stderr"], qb["stderr"])
-            if not error > 0:
+            if not math.hypot(qa["stderr"], qb["stderr"]) > 0:
                 continue
             compared += 1
-            z = (qb["mean"] - qa["mean"]) / error
+            z = difference(qa, qb)
             beyond += abs(z) > 2
             if abs(z) >= abs(worst[0]):
                 worst = (z, f"{dict(key)}: {qa['mean']:.4g} +- {qa['stderr']:.2g} -> "
@@ -121,8 +125,7 @@ def main():
 
             def cell(section, name, form):
                 qa, qb = sa[section][name], sb[section][name]
-                z = (qb["mean"] - qa["mean"]) / math.hypot(qa["stderr"], qb["stderr"])
-                return f"{qa['mean']:{form}} -> {qb['mean']:{form}} ({z:+.1f})"
+                return f"{qa['mean']:{form}} -> {qb['mean']:{form}} ({difference(qa, qb):+.1f})"
             print(f"| {point['forces.contact.friction']:g} | {point['volume_fraction']:g} | "
                   f"{float(sa['physics']['contact_stiffness']):.2g}, {float(sb['physics']['contact_stiffness']):.2g} | "
                   f"{cell('coordination', 'Z', '.3f')} | {cell('coordination', 'Z_within_gap_min', '.3f')} | "
