@@ -99,7 +99,7 @@ def summary_figure(summary, path):
 
 
 def read_point(folder, entry):
-    """One complete point: what it is (from its resolved scene) and what it measured. From the
+    """One complete (or stopped) point: what it is (from its resolved scene) and what it measured. From the
     point's HDF5 file when it is there, else from the data file an --export wrote (the
     committed data of docs/reproduction/data/)."""
     with open(os.path.join(folder, entry["summary"])) as f:
@@ -194,11 +194,23 @@ def read_sweeps(indexes, problems):
             raise SystemExit(f"paper_figures: {index}: not a sweep index (no list of points)")
         folder = os.path.dirname(os.path.abspath(index))
         for entry in listing["points"]:
-            if entry.get("status") != "complete":
+            status = str(entry.get("status"))
+            if status.startswith("stopped:"):
+                # Ended by its stiffness rule (off_target: stop) at the warm-up's end: nothing averaged,
+                # but named among the points left out, with its k_n, as one that ran on would be.
+                point = read_point(folder, entry) | {"index": index, "entry": entry, "stopped": status}
+                point["jammed"] = point["jammed"] or "the state is jammed" in status
+                point["stiffness_at_bound"] = point["stiffness_at_bound"] or "at its bound" in status
+                if not (point["jammed"] or point["stiffness_at_bound"]):
+                    problems.add(f"{index}: {entry.get('name')} is {status!r}; left out")
+                    continue
+                points.append(point)
+                continue
+            if status != "complete":
                 problems.add(f"{index}: {entry.get('name')} is {entry.get('status')!r}; left out")
                 continue
             points.append(read_point(folder, entry) | {"index": index, "entry": entry})
-    if not points:
+    if not any("stopped" not in p for p in points):
         raise SystemExit("paper_figures: no complete point in " + ", ".join(indexes))
     return points
 
@@ -247,10 +259,11 @@ def export_data(points, folder):
             for which, d in p.get("distributions", {}).items()}
         with open(os.path.join(folder, f"{name}.json"), "w") as f:
             json.dump(data, f, indent=0)
-        entries.append({"name": name, "status": "complete", "set": p["entry"].get("set"),
+        entries.append({"name": name, "status": p.get("stopped", "complete"), "set": p["entry"].get("set"),
                         "summary": f"{name}.summary.yaml", "data": f"{name}.json"})
     with open(os.path.join(folder, "index.yaml"), "w") as f:
-        f.write("# The complete points of a thicket sweep, exported by scripts/paper_figures.py --export:\n"
+        f.write("# The complete points of a thicket sweep (and those their stiffness rule stopped), exported by\n"
+                "# scripts/paper_figures.py --export:\n"
                 "# each point's summary and the P(theta) means its figures need (no HDF5 files).\n")
         yaml.safe_dump({"points": entries}, f, sort_keys=False)
 
@@ -427,7 +440,8 @@ def main():
     colours = {mu: plt.cm.viridis(k / max(len(mus) - 1, 1)) for k, mu in enumerate(mus)}
     results = {"points": len(points), "particles": sorted({p["particles"] for p in points}), "mu": {},
                "jammed": [{"mu": p["mu"], "phi": p["phi"], "stiffness": p["stiffness"],
-                           "why": "jammed" if p["jammed"] else "k_n at its bound, overlap off the target"}
+                           "why": ("jammed" if p["jammed"] else "k_n at its bound, overlap off the target") +
+                                  ("; stopped at the end of the warm-up" if "stopped" in p else "")}
                           for p in jammed]}
     instead = [{"mu": p["mu"], "phi": p["phi"],
                 "index": os.path.join(os.path.basename(os.path.dirname(os.path.abspath(p["index"]))),

@@ -219,6 +219,13 @@ int command_run(const std::vector<std::string>& arguments, std::ostream& out, st
     if (!quiet) print_run_summary(out, report, run_options.output_path);
     return exit_interrupted_base + report.outcome.stop_signal;
   }
+  if (!report.outcome.stopped_by_scene.empty() && !report.outcome.write_failed) {
+    err << "thicket: the scene's rule ended the run: " << report.outcome.stopped_by_scene << "\n"
+        << "thicket: everything up to it, and the state it ended in (/final/), is in " << run_options.output_path
+        << " (status: stopped)\n";
+    if (!quiet) print_run_summary(out, report, run_options.output_path);
+    return exit_stopped_by_scene;
+  }
   if (!report.outcome.completed) {
     err << "thicket: the run stopped: " << report.outcome.failure << "\n";
     if (report.outcome.write_failed && !std::filesystem::exists(run_options.output_path)) {

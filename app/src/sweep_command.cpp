@@ -84,7 +84,8 @@ void record_point_outcome(const PointFiles& files, int wait_status) {
 
 // How a point stands, from its own files: only a file whose status says complete, with its
 // summary beside it and the point's resolved scene as its /scene, counts as done; anything else
-// (absent, killed mid-run, unreadable, run with another scene) is redone.
+// (absent, killed mid-run, unreadable, run with another scene) is redone, except a point its
+// own scene stopped (`stopped: ...`), which would stop there again (point_is_final).
 std::string point_status(const PointFiles& files, const std::string& scene) {
   if (!fs::exists(files.output)) {
     std::ifstream refusal(files.refusal);
@@ -101,11 +102,20 @@ std::string point_status(const PointFiles& files, const std::string& scene) {
       return "complete";
     }
     if (status.rfind("failed", 0) == 0) return status;
+    if (status.rfind("stopped", 0) == 0) {
+      if (!fs::exists(files.summary)) return "incomplete (" + status + ", no summary)";
+      if (input.read_text("scene") != scene) return "stale (it ran another scene than this point's)";
+      return status;
+    }
     return "incomplete (" + status + ")";
   } catch (const std::exception&) {
     return "incomplete (unreadable: being written, or killed)";
   }
 }
+
+// Nothing left to run: complete, or ended by its own scene's rule (the same scene, run again,
+// ends there again; docs/sweeps.md).
+bool point_is_final(const std::string& status) { return status == "complete" || status.rfind("stopped:", 0) == 0; }
 
 // index.yaml, rewritten whole under a lock by whoever finishes a point: each writer reads every
 // point's status from its files inside the lock, so the last writer's view is complete.
@@ -289,7 +299,7 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
   std::size_t already = 0;
   for (std::size_t k = 0; k < plan.points.size(); ++k) {
     if (static_cast<int>(k % static_cast<std::size_t>(share.size)) != share.rank) continue;
-    if (point_status(files_of(plan, plan.points[k]), scenes[k]) == "complete") {
+    if (point_is_final(point_status(files_of(plan, plan.points[k]), scenes[k]))) {
       ++already;
     } else {
       to_run.push_back(k);
@@ -298,7 +308,7 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
   write_index(plan, scenes);
   out << "thicket sweep: " << plan.points.size() << " points in " << plan.output_dir;
   if (share.size > 1) out << "; rank " << share.rank << " of " << share.size;
-  out << ": " << already << " already complete, " << to_run.size() << " to run, " << jobs << " at a time\n";
+  out << ": " << already << " already done, " << to_run.size() << " to run, " << jobs << " at a time\n";
   out.flush();
 
   // A stopped sweep stops its points (each keeps a checkpoint), waits for them and exits 128 + signal.
@@ -307,6 +317,7 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
   std::map<pid_t, std::size_t> running;
   std::deque<std::size_t> queue(to_run.begin(), to_run.end());
   std::size_t failures = 0;
+  std::size_t stopped_by_scene = 0;  // final, but not complete: their scene's rule ended them
   bool stopping = false;
   while (!running.empty() || (!queue.empty() && !stopping)) {
     if (stop.requested() && !stopping) {
@@ -330,7 +341,7 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
       }
       busy_in_a_row = 0;
       // Another process may have finished it while it waited.
-      if (point_status(files_of(plan, plan.points[k]), scenes[k]) == "complete") {
+      if (point_is_final(point_status(files_of(plan, plan.points[k]), scenes[k]))) {
         ::close(lock);
         continue;
       }
@@ -358,7 +369,11 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
     running.erase(found);
     record_point_outcome(files_of(plan, point), status);
     const std::string outcome = point_status(files_of(plan, point), scenes[k]);
-    if (outcome != "complete") ++failures;
+    if (outcome.rfind("stopped:", 0) == 0) {
+      ++stopped_by_scene;
+    } else if (outcome != "complete") {
+      ++failures;
+    }
     out << "thicket sweep: " << point.name << ": " << outcome << "\n";
     out.flush();
     write_index(plan, scenes);
@@ -369,8 +384,9 @@ int sweep_command(const std::vector<std::string>& arguments, std::ostream& out, 
         << (fs::path(plan.output_dir) / "index.yaml").string() << ")\n";
     return exit_interrupted_base + stop.signal_number();
   }
-  out << "thicket sweep: done here; " << failures << " of " << to_run.size() << " run by this process did not complete"
-      << " (index: " << (fs::path(plan.output_dir) / "index.yaml").string() << ")\n";
+  out << "thicket sweep: done here; " << failures << " of " << to_run.size() << " run by this process did not complete";
+  if (stopped_by_scene > 0) out << ", " << stopped_by_scene << " ended by their scene's rule (stopped: the index says why)";
+  out << " (index: " << (fs::path(plan.output_dir) / "index.yaml").string() << ")\n";
   return failures == 0 ? exit_ok : exit_run_failed;
 }
 

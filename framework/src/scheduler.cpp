@@ -138,6 +138,14 @@ RunOutcome Scheduler::run(RunLength length, ProgressReporter* progress, const Ru
       }
     }
     outcome.completed = outcome.stop_signal == 0;
+  } catch (const RunStoppedByScene& stop) {
+    outcome.stopped_by_scene = stop.what();
+    try {
+      flush_();
+    } catch (const std::exception& flush_error) {
+      outcome.failure = std::string("writing the output failed: ") + flush_error.what();
+      outcome.write_failed = true;
+    }
   } catch (const SimulationError& error) {
     end_keeping_output(error.what());
   } catch (const UnrequestedSnapshotData& error) {

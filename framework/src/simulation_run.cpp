@@ -107,6 +107,10 @@ void SimulationRun::read_checkpoint_file() {
     const Hdf5Input existing(output);
     const std::string status = existing.attribute_text("/", "status");
     if (status == "complete") throw std::runtime_error("cannot resume " + output + ": its run is complete");
+    // Its rule would not stop it again: resumed, it would average the state the scene refused.
+    if (status.rfind("stopped", 0) == 0) {
+      throw std::runtime_error("cannot resume " + output + ": its scene's rule ended it (" + status + ")");
+    }
   }
   if (!std::filesystem::exists(path)) {
     throw std::runtime_error("cannot resume " + output + ": it has no checkpoint " + path +
@@ -338,6 +342,10 @@ RunReport SimulationRun::execute(ProgressReporter* progress) {
       } else if (outcome.completed) {
         physics_->write_state(root.group("final"));
         status = "complete";
+      } else if (!outcome.stopped_by_scene.empty()) {
+        // A sound state, where the scene chose to end: a later run may start from it.
+        physics_->write_state(root.group("final"));
+        status = "stopped: " + outcome.stopped_by_scene;
       } else if (outcome.stop_signal != 0) {
         std::ostringstream text;
         text << "interrupted: " << signal_name(outcome.stop_signal) << " at step " << outcome.final_clock.step
@@ -368,7 +376,7 @@ RunReport SimulationRun::execute(ProgressReporter* progress) {
   } else if (options_.resume) {
     mark_failed();  // the resumed file is the old run's: it must not go on saying `interrupted`
   }
-  if (outcome.completed && !outcome.write_failed) {
+  if ((outcome.completed || !outcome.stopped_by_scene.empty()) && !outcome.write_failed) {
     // The run no longer needs it, and a stale checkpoint must not continue a finished run.
     std::error_code ignored;
     std::filesystem::remove(checkpoints.path(), ignored);
@@ -380,6 +388,7 @@ RunReport SimulationRun::execute(ProgressReporter* progress) {
   const std::string run_status = outcome.write_failed    ? "failed"
                                  : outcome.completed     ? "complete"
                                  : outcome.stop_signal   ? "interrupted"
+                                 : !outcome.stopped_by_scene.empty() ? "stopped"
                                                          : "failed";
   summary.set("run.status", run_status);
   summary.set("run.steps", static_cast<std::int64_t>(steps));
@@ -397,6 +406,7 @@ RunReport SimulationRun::execute(ProgressReporter* progress) {
   if (outcome.stop_signal != 0) summary.set("run.stopped_by", signal_name(outcome.stop_signal));
   if (!report.checkpoint.empty()) summary.set("run.checkpoint", report.checkpoint);
   if (!outcome.completed && !outcome.failure.empty()) summary.set("run.failure", outcome.failure);
+  if (!outcome.stopped_by_scene.empty()) summary.set("run.stopped_because", outcome.stopped_by_scene);
   return report;
 }
 

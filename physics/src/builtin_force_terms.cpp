@@ -36,6 +36,11 @@ ParameterBinding<AutoStiffnessParameters> auto_stiffness_binding() {
       .less_than(1.0);
   rule.real(&P::smallest_stiffness, "smallest", "lower bound of k_n").greater_than(0.0);
   rule.real(&P::largest_stiffness, "largest", "upper bound of k_n").greater_than(0.0);
+  rule.choice(&P::stop_off_target, "off_target",
+              "what the run does when the warm-up ends with the overlap off its target because k_n is held at a "
+              "bound or the state is jammed: continue (average it all the same; the summary says so) or stop "
+              "(status `stopped: ...`, the state kept in /final/, exit code 3; a sweep keeps it as done)",
+              {{"continue", false}, {"stop", true}});
   return rule;
 }
 

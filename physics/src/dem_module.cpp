@@ -328,14 +328,19 @@ bool DemModule::update_stiffness() {
   const double step_strain = box_.shear_rate() * integrator_.timestep();
   const std::optional<double> stiffness =
       stiffness_rule_->update(adjustable_->overlap_sample(particles_), clock_, step_strain);
-  if (!stiffness) return false;
-  adjustable_->set_stiffness(*stiffness);
+  if (stiffness) follow_stiffness(*stiffness);
+  if (stiffness_rule_->settled()) stop_if_stiffness_off_target();
+  return stiffness.has_value();
+}
+
+void DemModule::follow_stiffness(double stiffness) {
+  adjustable_->set_stiffness(stiffness);
   // The substep follows k_n (when the stiff term is an inner one).
   if (substep_integrator_ && options_.multiple_timestep->substep_limit_for_stiffness) {
-    substep_limit_ = options_.multiple_timestep->substep_limit_for_stiffness(*stiffness);
+    substep_limit_ = options_.multiple_timestep->substep_limit_for_stiffness(stiffness);
   }
   // The step follows k_n: a new ceiling for the adaptive step, or the new auto step itself.
-  const double ceiling = options_.timestep_for_stiffness(*stiffness);
+  const double ceiling = options_.timestep_for_stiffness(stiffness);
   timestep_after_stiffness_change_.push_back(ceiling);
   if (adaptive_) {
     adaptive_->set_ceiling(ceiling);
@@ -344,7 +349,18 @@ bool DemModule::update_stiffness() {
   }
   // The substeps of a step whose size the change left (advance() sets the adaptive one's).
   set_timestep(integrator_.timestep());
-  return true;
+}
+
+void DemModule::stop_if_stiffness_off_target() const {
+  if (!stiffness_rule_->settings().stop_off_target) return;
+  const std::optional<std::string> off_target = stiffness_rule_->off_target_at_end();
+  if (!off_target) return;
+  std::ostringstream why;
+  why << "the contact stiffness rule ended its warm-up at step " << clock_.step << " (strain " << clock_.strain
+      << ") off its target: " << *off_target
+      << "; what the run would average is not the hard-sphere state the scene asks for, so it ends here "
+         "(forces.contact.auto_stiffness.off_target: stop; set it to continue to average it all the same)";
+  throw RunStoppedByScene(why.str());
 }
 
 std::int64_t DemModule::advance(std::int64_t steps) {

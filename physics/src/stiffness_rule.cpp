@@ -115,6 +115,28 @@ std::optional<double> StiffnessRule::update(const OverlapSample& sample, const C
   return next;
 }
 
+std::optional<std::string> StiffnessRule::off_target_at_end() const {
+  if (!settled_ || !last_measured_) return std::nullopt;
+  const double ratio = *last_measured_ / settings_.target_overlap;
+  if (std::abs(ratio - 1.0) <= settings_.tolerance) return std::nullopt;
+  std::ostringstream out;
+  if (bounded_) {
+    out << "k_n is at its bound " << stiffness_ << " and the last window's " << to_string(settings_.statistic)
+        << " overlap is " << ratio << " x the target " << settings_.target_overlap
+        << " d_s (the windows' mean load asked for k_n " << bounded_wanted_ << "): "
+        << (bounded_wanted_ > stiffness_ ? "raise forces.contact.auto_stiffness.largest, or lower volume_fraction"
+                                         : "lower forces.contact.auto_stiffness.smallest");
+  } else if (jammed_) {
+    out << "the state is jammed (overlap ~ k_n^-" << response_exponent_.value_or(0.0)
+        << "; hard spheres give k_n^-1) and the last window's " << to_string(settings_.statistic) << " overlap is "
+        << ratio << " x the target " << settings_.target_overlap << " d_s at k_n " << stiffness_
+        << ": lower volume_fraction (this one has no hard-sphere flow)";
+  } else {
+    return std::nullopt;
+  }
+  return out.str();
+}
+
 std::string StiffnessRule::explanation() const {
   std::ostringstream out;
   out << "auto: k_n " << stiffness_ << " holds the " << to_string(settings_.statistic) << " overlap at "

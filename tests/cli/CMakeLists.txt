@@ -33,6 +33,7 @@ set(cli_cases
   list_explains_every_key
   graph_command_exports_and_analyses
   auto_stiffness_settles_before_the_averages_and_is_reported
+  a_rule_off_target_at_its_bound_stops_the_run_with_its_reason
   compression_reaches_the_volume_fraction_before_the_averages
   version_and_help)
 thicket_add_cli_cases(cli_tests.py "" CASES ${cli_cases})
@@ -67,7 +68,8 @@ thicket_add_cli_cases(sweep_tests.py "" CASES sweep_runs_resumes_and_redoes_half
                       sweep_killed_mid_point_is_resumed a_stopped_sweep_stops_its_points_and_continues_them
                       two_sweeps_on_one_folder_never_run_a_point_twice sweep_with_a_bad_point_runs_nothing
                       sweep_under_mpirun_splits_the_points sweep_check_validates_without_running
-                      sweep_point_the_physics_refuses_is_failed_with_its_message)
+                      sweep_point_the_physics_refuses_is_failed_with_its_message
+                      a_point_its_scene_stops_is_final_and_not_a_failure)
 
 # scripts/plot.py on real outputs: the PNGs it announces exist, missing data is skipped with a message.
 thicket_add_cli_cases(plot_tests.py "plot." CASES plots_every_figure_of_a_full_run
@@ -78,6 +80,7 @@ thicket_add_cli_cases(plot_tests.py "plot." CASES plots_every_figure_of_a_full_r
 thicket_add_cli_cases(paper_figures_tests.py "paper_figures." CASES
                       draws_every_figure_and_tables_of_what_the_points_measured
                       exported_data_redraws_the_same_tables
+                      a_point_its_rule_stopped_is_named_among_those_left_out
                       same_points_as_keeps_only_the_points_another_index_repeats
                       refuses_what_is_not_a_sweep_index)
 

@@ -571,6 +571,36 @@ def auto_stiffness_settles_before_the_averages_and_is_reported(ctx):
         check(not os.path.exists(ctx.path(f"bad{number}.h5")), f"case {number}: output created")
 
 
+def a_rule_off_target_at_its_bound_stops_the_run_with_its_reason(ctx):
+    # At phi 0.3 the rule of AUTO_STIFFNESS_SCENE settles near k_n 1e4-1e5; held at 1e6, the overlap ends
+    # far below its target 2e-3 d_s. With off_target: stop the run ends when the warm-up does.
+    rule = "{{overlap: 2.0e-3, window: 0.05}}"
+    stopping = rule.replace("}}", ", initial: 1.0e6, smallest: 1.0e6, off_target: stop}}")
+    scene = ctx.scene("bound.yaml", AUTO_STIFFNESS_SCENE.replace(rule, stopping).format(
+        seed=1, strain=0.5, observers=WARMED_UP_OBSERVERS))
+    out, summary_path = ctx.path("bound.h5"), ctx.path("bound.summary.yaml")
+    result = ctx.run("run", scene, "-o", out, "--summary", summary_path, "--quiet", expect=3)
+    check("lower forces.contact.auto_stiffness.smallest" in result.stderr, result.stderr)
+    with open(summary_path) as f:
+        run = yaml.safe_load(f)["run"]
+    check(run["status"] == "stopped" and "at its bound 1e+06" in run["stopped_because"], run)
+    check(run["final_strain"] < 0.3, f"it went on to strain {run['final_strain']}")
+    with h5py.File(out, "r") as f:
+        status = f.attrs["status"]
+        check(status.startswith("stopped: the contact stiffness rule ended its warm-up") and "step" in status, status)
+        check(f["final/stiffness"].attrs["stiffness"] == 1e6, dict(f["final/stiffness"].attrs))
+        check(len(f["final/position"]) == 100, "no final state")
+        # Nothing averaged: the observers start at the end of the warm-up.
+        check(all("strain" not in g or len(g["strain"]) == 0 for g in f["observers"].values()), list(f["observers"]))
+    check(not os.path.exists(out.replace(".h5", ".checkpoint.h5")), "a checkpoint was left")
+    refused = ctx.run("run", scene, "-o", out, "--resume", expect=1)
+    check("its scene's rule ended it" in refused.stderr, refused.stderr)
+    # The same scene told to continue runs to its end (the default).
+    kept = ctx.scene("bound-continue.yaml", AUTO_STIFFNESS_SCENE.replace(rule, stopping.replace("stop", "continue")).format(
+        seed=1, strain=0.5, observers=WARMED_UP_OBSERVERS))
+    ctx.run("run", kept, "-o", ctx.path("bound-continue.h5"), "--quiet")
+
+
 COMPRESSED_SCENE = SMALL_SCENE.replace("volume_fraction: 0.3", "volume_fraction: 0.4\ncompression: {{start: 0.3, rate: 0.5}}")
 
 

@@ -56,8 +56,8 @@ class Context:
     def path(self, *names):
         return os.path.join(self.workdir, *names)
 
-    def sweep(self):
-        for name, text in [("base.yaml", BASE), ("sweep.yaml", SWEEP)]:
+    def sweep(self, sweep=SWEEP):
+        for name, text in [("base.yaml", BASE), ("sweep.yaml", sweep)]:
             with open(self.path(name), "w") as f:
                 f.write(text)
         result = subprocess.run([self.thicket, "sweep", self.path("sweep.yaml"), "--jobs", "2"],
@@ -138,6 +138,34 @@ def exported_data_redraws_the_same_tables(ctx):
         check(a == b, f"{name} differs between the sweep and its exported data")
     check(os.path.isfile(ctx.path("from_data", "fig4a_run.png")), "no run-normalised Fig. 4a")
     check("run-normalised" in open(ctx.path("from_data", "table1.md")).read(), "no run-normalised rows in Table 1")
+
+
+def a_point_its_rule_stopped_is_named_among_those_left_out(ctx):
+    """A point whose stiffness rule ended the warm-up at its bound (off_target: stop) has nothing
+    averaged: it is in no fit, but named with its k_n among the points left out, as one that ran
+    on would be; its exported entry keeps its status, and the data redraws the same tables."""
+    # k_n held at 1e8, far stiffer than the rule of `accuracy: fast` (a mean overlap of 1e-3 d_s) wants here.
+    stopped = ("  - {forces.contact.friction: [10.0], volume_fraction: [0.52], forces.contact.auto_stiffness.initial: [1.0e8],\n"
+               "     forces.contact.auto_stiffness.smallest: [1.0e8], forces.contact.auto_stiffness.off_target: [stop]}\n")
+    index = ctx.sweep(SWEEP + stopped)
+    listing = yaml.safe_load(open(index))
+    status = listing["points"][-1]["status"]
+    check(status.startswith("stopped: ") and "at its bound 1e+08" in status, status)
+    first = ctx.figures(index, "-o", ctx.path("from_sweep"), "--export", ctx.path("data"))
+    check(first.returncode in (0, 2), first.stderr)
+    results = json.load(open(ctx.path("from_sweep", "measurements.json")))
+    check(results["points"] == 11, results["points"])
+    left_out = [j for j in results["jammed"] if j["mu"] == 10.0 and j["phi"] == 0.52]
+    check(len(left_out) == 1 and left_out[0]["stiffness"] == 1e8 and "stopped" in left_out[0]["why"], results["jammed"])
+    check("phi = 0.52 (k_n 1e+08: k_n at its bound" in open(ctx.path("from_sweep", "measurements.md")).read(),
+          "the stopped point is not named in measurements.md")
+    exported = yaml.safe_load(open(ctx.path("data", "index.yaml")))["points"]
+    check(exported[-1]["status"] == status, exported[-1])
+    second = ctx.figures(ctx.path("data", "index.yaml"), "-o", ctx.path("from_data"))
+    check(second.returncode == first.returncode, second.stderr)
+    for name in ("measurements.md", "measurements.json"):
+        check(open(ctx.path("from_sweep", name)).read() == open(ctx.path("from_data", name)).read(),
+              f"{name} differs between the sweep and its exported data")
 
 
 def same_points_as_keeps_only_the_points_another_index_repeats(ctx):

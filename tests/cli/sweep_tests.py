@@ -106,7 +106,7 @@ def sweep_runs_resumes_and_redoes_half_written(ctx):
     # Resume: nothing to do, nothing touched.
     stamps = {name: os.path.getmtime(ctx.path("points", f"{name}.h5")) for name in statuses(ctx)}
     second = ctx.run("sweep", sweep)
-    check("4 already complete, 0 to run" in second.stdout, second.stdout)
+    check("4 already done, 0 to run" in second.stdout, second.stdout)
     check(stamps == {name: os.path.getmtime(ctx.path("points", f"{name}.h5")) for name in stamps}, "a file was rewritten")
 
     # A file that does not say complete (a run killed mid-way leaves status "running") is redone,
@@ -115,7 +115,7 @@ def sweep_runs_resumes_and_redoes_half_written(ctx):
         f.attrs["status"] = "running"
     os.remove(ctx.path("points", "point-0003.h5"))
     third = ctx.run("sweep", sweep, "--jobs", "2")
-    check("2 already complete, 2 to run" in third.stdout, third.stdout)
+    check("2 already done, 2 to run" in third.stdout, third.stdout)
     check(all(s == "complete" for s in statuses(ctx).values()), statuses(ctx))
     check(os.path.getmtime(ctx.path("points", "point-0000.h5")) == stamps["point-0000"], "a complete point was redone")
 
@@ -123,7 +123,7 @@ def sweep_runs_resumes_and_redoes_half_written(ctx):
     edited = ctx.write("sweep.yaml", SWEEP.replace("volume_fraction: [0.2, 0.3]", "volume_fraction: [0.2, 0.25]"))
     listing = ctx.run("sweep", edited, "--check")
     fourth = ctx.run("sweep", edited)
-    check("2 already complete, 2 to run" in fourth.stdout, fourth.stdout)
+    check("2 already done, 2 to run" in fourth.stdout, fourth.stdout)
     with h5py.File(ctx.path("points", "point-0003.h5"), "r") as f:
         check(yaml.safe_load(f["scene"][()].decode())["volume_fraction"] == 0.25, "point-0003 was not rerun")
     check(os.path.getmtime(ctx.path("points", "point-0000.h5")) == stamps["point-0000"], "an unchanged point was redone")
@@ -171,7 +171,7 @@ def sweep_killed_mid_point_is_resumed(ctx):
     check(os.path.exists(ctx.path("points", "point-0000.checkpoint.h5")), "the orphaned point kept no checkpoint")
     check(not os.path.exists(ctx.path("points", "point-0001.h5")), "the second point started with --jobs 1")
     result = ctx.run("sweep", sweep)
-    check("0 already complete, 2 to run" in result.stdout, result.stdout)
+    check("0 already done, 2 to run" in result.stdout, result.stdout)
     check(all(s == "complete" for s in statuses(ctx).values()), statuses(ctx))
     with open(ctx.path("points", "point-0000.log")) as f:
         log = f.read()
@@ -197,7 +197,7 @@ def sweep_killed_mid_point_is_resumed(ctx):
     wait_until(lambda: point_lock_is_free(ctx, "point-0000"), 20, "the killed point's lock stayed held")
     ctx.write("sweep.yaml", long_sweep)
     result = ctx.run("sweep", sweep)
-    check("0 already complete, 2 to run" in result.stdout, result.stdout)
+    check("0 already done, 2 to run" in result.stdout, result.stdout)
     check(all(s == "complete" for s in statuses(ctx).values()), statuses(ctx))
 
 
@@ -279,7 +279,38 @@ def sweep_point_the_physics_refuses_is_failed_with_its_message(ctx):
         check(status["point-0001"] == "complete", f"attempt {attempt}: the sweep did not go on: {status}")
         check(f"point-0000: {refused}" in result.stdout, result.stdout)
         check(not os.path.exists(ctx.path("points", "point-0000.h5")), "the refused point made an output")
-    check("1 already complete, 1 to run" in result.stdout, result.stdout)
+    check("1 already done, 1 to run" in result.stdout, result.stdout)
+
+
+def a_point_its_scene_stops_is_final_and_not_a_failure(ctx):
+    """A point whose stiffness rule ends the warm-up at its bound off target, with off_target: stop,
+    ends there: the index says `stopped: ` with the reason, the sweep exits 0 (it did what the scene
+    asked), and a second call keeps it (the same scene would stop there again) but redoes it once the
+    scene changes."""
+    rule = ("contact: {stiffness: auto, auto_stiffness: {overlap: 2.0e-3, window: 0.05, initial: 1.0e4, "
+            "smallest: 1.0e2, largest: 1.0e6, off_target: stop}}")
+    base = BASE.replace("contact: {stiffness: 1.0e4}", rule).replace(
+        "{type: rheology, every: {strain: 0.02}}", "{type: rheology, every: {strain: 0.02}, after: {strain: 0.2}}")
+    ctx.write("base.yaml", base)
+    # At phi 0.3 the rule wants k_n near 1e3; a smallest of 1e6 holds it far too stiff.
+    sweep = ctx.write("sweep.yaml", "base: base.yaml\noutput: points\ngrid:\n"
+                      "  - {forces.contact.auto_stiffness.smallest: [1.0e2]}\n"
+                      "  - {forces.contact.auto_stiffness.smallest: [1.0e6], forces.contact.auto_stiffness.initial: [1.0e6]}\n"
+                      "set: {run.strain: 0.3}\n")
+    result = ctx.run("sweep", sweep)
+    status = statuses(ctx)
+    check(status["point-0000"] == "complete", status)
+    stopped = status["point-0001"]
+    check(stopped.startswith("stopped: the contact stiffness rule") and "at its bound 1e+06" in stopped, stopped)
+    check("1 ended by their scene's rule" in result.stdout and "0 of 2 run by this process did not complete"
+          in result.stdout, result.stdout)
+    again = ctx.run("sweep", sweep)
+    check("2 already done, 0 to run" in again.stdout, again.stdout)
+    with open(sweep) as f:
+        text = f.read()
+    ctx.write("sweep.yaml", text.replace("run.strain: 0.3", "run.strain: 0.25"))
+    changed = ctx.run("sweep", sweep)
+    check("0 already done, 2 to run" in changed.stdout, changed.stdout)
 
 
 def sweep_check_validates_without_running(ctx):

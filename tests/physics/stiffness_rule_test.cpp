@@ -10,6 +10,7 @@
 
 #include "test_systems.hpp"
 #include "thicket/framework/memory_sink.hpp"
+#include "thicket/framework/simulation_error.hpp"
 #include "thicket/physics/contact_force.hpp"
 #include "thicket/physics/dem_module.hpp"
 
@@ -163,6 +164,46 @@ TEST(StiffnessRule, TheBoundsHoldAndTheExplanationSaysSo) {
   EXPECT_THROW(StiffnessRule(StiffnessRuleSettings{.initial_stiffness = 1e13}, 1.0), std::invalid_argument);
 }
 
+TEST(StiffnessRule, OffTargetAtTheEndOnlyOnceSettledAtABoundOrJammed) {
+  // The load 50 wants k_n 5e4 (target 1e-3); the bound 2e3 holds it 25x off.
+  StiffnessRuleSettings settings = rule_settings();
+  settings.largest_stiffness = 2e3;
+  StiffnessRule bounded(settings, 1.0);
+  drive(bounded, 50.0, 0.5);
+  EXPECT_FALSE(bounded.settled());
+  EXPECT_FALSE(bounded.off_target_at_end()) << "before settling there is no verdict";
+  drive(bounded, 50.0, 2.0);
+  ASSERT_TRUE(bounded.settled());
+  const std::optional<std::string> verdict = bounded.off_target_at_end();
+  ASSERT_TRUE(verdict);
+  EXPECT_NE(verdict->find("at its bound 2000"), std::string::npos) << *verdict;
+  EXPECT_NE(verdict->find("25 x the target"), std::string::npos) << *verdict;
+  EXPECT_NE(verdict->find("raise forces.contact.auto_stiffness.largest"), std::string::npos) << *verdict;
+  // Too stiff at the lower bound: the other key to change.
+  settings = rule_settings();
+  settings.initial_stiffness = settings.smallest_stiffness = 1e6;
+  StiffnessRule floor(settings, 1.0);
+  drive(floor, 50.0, 2.0);
+  ASSERT_TRUE(floor.off_target_at_end());
+  EXPECT_NE(floor.off_target_at_end()->find("lower forces.contact.auto_stiffness.smallest"), std::string::npos);
+  // On target within the bounds: none.
+  StiffnessRule free(rule_settings(), 1.0);
+  drive(free, 50.0, 2.0);
+  ASSERT_TRUE(free.settled());
+  EXPECT_FALSE(free.off_target_at_end()) << free.explanation();
+  // A jammed state (overlaps 5e-3 d_s whatever k_n): off target, and said to be jammed.
+  StiffnessRule jammed(rule_settings(), 1.0);
+  Clock clock;
+  for (int s = 1; s <= 2000; ++s) {
+    clock.step = s;
+    clock.strain = s * 1e-3;
+    (void)jammed.update(OverlapSample{100, 100 * 5e-3, 2e-2}, clock, 1e-3);
+  }
+  ASSERT_TRUE(jammed.jammed());
+  ASSERT_TRUE(jammed.off_target_at_end());
+  EXPECT_NE(jammed.off_target_at_end()->find("jammed"), std::string::npos) << *jammed.off_target_at_end();
+}
+
 TEST(StiffnessRule, AnOverlapNearTheGuardsBoundClosesTheWindowAtOnce) {
   StiffnessRuleSettings settings = rule_settings();
   settings.window_strain = 0.5;
@@ -300,6 +341,43 @@ TEST(StiffnessRuleInAModule, KnSettlesBeforeUntilTheStepFollowsItAndTheOverlapMe
   EXPECT_EQ(module->figures()[0].first, "contact_stiffness");
   EXPECT_DOUBLE_EQ(module->figures()[0].second, settled);
   EXPECT_FALSE(module->stiffness_rule()->jammed());
+}
+
+// The module that runs it: with off_target: stop, the step on which the rule settles off target
+// ends the run (RunStoppedByScene); without it, the same run goes on past `until`.
+TEST(StiffnessRuleInAModule, OffTargetStopEndsTheRunOnTheStepTheRuleSettles) {
+  const auto run_to = [](bool stop, double end) {
+    testing::ShearedState state = testing::sheared_state(8);
+    const double m_eff = 0.5 * *std::min_element(state.particles.mass.begin(), state.particles.mass.end());
+    const auto contact_step = [m_eff](double k) { return std::numbers::pi * std::sqrt(m_eff / k) / 50.0; };
+    DemOptions options;
+    // The first test's collisions settle near k_n 1e3-1e4 (target 2e-3): a bound of 100 holds k_n far too soft.
+    options.stiffness_rule = StiffnessRuleSettings{.target_overlap = 2e-3, .initial_stiffness = 30.0,
+                                                   .window_strain = 0.1, .until_strain = 0.5, .tolerance = 0.15,
+                                                   .smallest_stiffness = 1.0, .largest_stiffness = 100.0,
+                                                   .stop_off_target = stop};
+    options.timestep_for_stiffness = contact_step;
+    options.timestep = contact_step(30.0);
+    std::vector<std::unique_ptr<ForceTerm>> terms = testing::contact_only({.stiffness = 30.0, .damping = 1.0});
+    terms.push_back(std::make_unique<StokesDrag>(1.0));
+    auto module = std::make_unique<DemModule>(std::move(state.particles), LeesEdwardsBox(state.box_size, 1.0),
+                                              std::move(terms), options);
+    while (module->clock().strain < end) module->advance(1);
+    return module;
+  };
+  const auto going_on = run_to(false, 0.6);
+  ASSERT_TRUE(going_on->stiffness_rule()->settled());
+  ASSERT_TRUE(going_on->stiffness_rule()->off_target_at_end()) << going_on->stiffness_rule()->explanation();
+  try {
+    (void)run_to(true, 0.6);
+    FAIL() << "the run went on past the warm-up";
+  } catch (const RunStoppedByScene& stop) {
+    const std::string why = stop.what();
+    EXPECT_NE(why.find("at its bound 100"), std::string::npos) << why;
+    EXPECT_NE(why.find("off_target: stop"), std::string::npos) << why;
+    // The step of the last window, before `until`, whose strain it names.
+    EXPECT_NE(why.find("(strain 0.49"), std::string::npos) << why;
+  }
 }
 
 }  // namespace

@@ -40,6 +40,9 @@ struct RunOutcome {
   std::string failure;     // why it stopped early: the SimulationError's or the write error's message
   bool write_failed = false;  // the output could not be written (a full disk, an I/O error)
   int stop_signal = 0;     // the signal that stopped it (SIGINT, SIGTERM, SIGHUP); 0: none
+  // Why the scene's own rule ended it early (RunStoppedByScene's message); empty: it did not.
+  // Not a failure, and not complete.
+  std::string stopped_by_scene;
 };
 
 // What the scheduler consults between chunks, besides the observers' triggers.
@@ -58,8 +61,8 @@ class Scheduler {
             std::function<void()> flush);
   // Calls each observer's begin_run; the run starts at the physics' clock now.
   void begin(const RunInfo& info);
-  // Runs to the end, to a SimulationError, an observer's UnrequestedSnapshotData or a write
-  // error (caught, recorded and returned), or to a stop request.
+  // Runs to the end, to a SimulationError, a RunStoppedByScene, an observer's
+  // UnrequestedSnapshotData or a write error (caught, recorded and returned), or to a stop request.
   RunOutcome run(RunLength length, ProgressReporter* progress, const RunControl& control = {});
   // Calls each observer's end_run (after run(), also after a failure).
   void finish(Summary& summary);

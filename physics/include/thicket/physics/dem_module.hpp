@@ -147,6 +147,10 @@ class DemModule final : public PhysicsModule {
   void compress_to(double strain);
   // After a step: the stiffness rule's window; true when k_n (and so the step) changed.
   bool update_stiffness();
+  // k_n and the steps that follow it, from the next step on.
+  void follow_stiffness(double stiffness);
+  // Throws RunStoppedByScene when the settled rule is off target and the scene asks to stop.
+  void stop_if_stiffness_off_target() const;
   // The guard's checks; returns the largest step motion |v - u_inf| dt / d.
   double check_state() const;
   // The same, given the largest step fraction measured after the last kick.

@@ -38,6 +38,9 @@ struct StiffnessRuleSettings {
   // A step whose largest overlap passes this (of d_s) ends the window at once, so a start that
   // is far too soft is stiffened before the blow-up guard's bound (0.1) is reached.
   double emergency_overlap = 0.05;
+  // End the run (RunStoppedByScene) when the warm-up ends off target with k_n at its bound or
+  // the state jammed (off_target_at_end): what it would average is not a hard-sphere state.
+  bool stop_off_target = false;
 };
 
 // The per-step overlaps the rule reads (from the contact term's last evaluation).
@@ -104,6 +107,10 @@ class StiffnessRule {
   // The overlaps stopped answering k_n (exponent below 0.2): the state is jammed at this
   // volume fraction, it has no hard-sphere limit, and the rule no longer raises k_n.
   [[nodiscard]] bool jammed() const { return jammed_; }
+  // Once settled: the last window off its target (beyond the tolerance) and k_n unable to follow
+  // it (held at its bound, or not raised on a jammed state): the k_n the run goes on with does
+  // not give the overlap asked for. Empty before settling or when on target.
+  [[nodiscard]] std::optional<std::string> off_target_at_end() const;
   // Why k_n is what it is, in one sentence (for the facts and the summary).
   [[nodiscard]] std::string explanation() const;
 
