@@ -207,6 +207,16 @@ def thicket_forces(scene, case):
     return forces
 
 
+def thicket_failure(output, result):
+    """Why a run ended early, as its file's status says it (the step, the particle, the key to
+    change); stderr's last line when the run left no readable file."""
+    try:
+        with h5py.File(output, "r") as f:
+            return str(f.attrs["status"])
+    except (OSError, KeyError):
+        return (result.stderr.strip().splitlines() or ["exit %d" % result.returncode])[-1]
+
+
 def run_thicket(thicket, scene_dict, name, workdir, threads, overrides=(), fatal=True):
     """Runs one thicket scene (overrides: KEY=VALUE for --set); returns (summary, output path).
     fatal=False: a run that fails or does not complete returns (None, reason) instead of exiting."""
@@ -225,7 +235,7 @@ def run_thicket(thicket, scene_dict, name, workdir, threads, overrides=(), fatal
     result = subprocess.run(command, env=env, capture_output=True, text=True)
     if result.returncode != 0:
         if not fatal:
-            return None, (result.stderr.strip().splitlines() or ["exit %d" % result.returncode])[-1]
+            return None, thicket_failure(output, result)
         sys.exit(f"thicket failed ({' '.join(command)}):\n{result.stdout}\n{result.stderr}")
     summary = yaml.safe_load(summary_path.read_text())
     if summary["run"]["status"] != "complete":
