@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """Two runs of (some of) the same sweep points, point by point: the cost and the numbers.
 
-    bench/sweeps/compare_sweeps.py A B [--kinds-from a|b] [--markdown] [--export-a F] [--export-b F]
+    bench/sweeps/compare_sweeps.py A B [--kinds-from a|b] [--markdown] [--per-point] [--overlap TARGET]
+                                   [--export-a F] [--export-b F]
 
 A and B: a sweep's results folder (its index.yaml), a folder of summaries with an index.yaml
 (docs/reproduction/data/paper-small), or a .json that --export wrote of one. Points are matched by what they set (friction, volume
@@ -24,13 +25,15 @@ import yaml
 QUANTITIES = [("rheology", "eta_s"), ("coordination", "Z"), ("coordination", "Z_within_gap_min"),
               ("force_distribution", "theta_second_moment"), ("mobilization", "mobilized_fraction")]
 KINDS = ("far", "mid", "near")
+# The mean overlap over the averaging (of d_s): what the k_n the stiffness rule held gave.
+OVERLAP = ("rheology", "mean_overlap")
 
 
 def summary_extract(summary):
     """What this script reads of a summary: the quantities, k_n, the run's wall time and steps."""
     extract = {"physics": {"contact_stiffness": float(summary["physics"]["contact_stiffness"])},
                "run": {"wall_seconds": summary["run"]["wall_seconds"], "steps": summary["run"]["steps"]}}
-    for section, name in QUANTITIES:
+    for section, name in QUANTITIES + [OVERLAP]:
         value = summary.get(section, {}).get(name)
         if value is not None:
             extract.setdefault(section, {})[name] = {"mean": value["mean"], "stderr": value["stderr"]}
@@ -60,6 +63,31 @@ def difference(qa, qb):
     return (qb["mean"] - qa["mean"]) / math.hypot(qa["stderr"], qb["stderr"])
 
 
+def overlap_fit(a, b, common):
+    """Touching Z's difference B - A against the difference in ln(mean overlap over the
+    averaging): the weighted least-squares slope through the origin, and the chi^2 per degree of
+    freedom of the differences before and after the slope is taken out (1: the errors explain
+    what is left)."""
+    pairs = []
+    for key in common:
+        sa, sb = a[key][1], b[key][1]
+        oa, ob = sa.get(OVERLAP[0], {}).get(OVERLAP[1]), sb.get(OVERLAP[0], {}).get(OVERLAP[1])
+        if oa is None or ob is None:
+            continue
+        za, zb = sa["coordination"]["Z"], sb["coordination"]["Z"]
+        pairs.append((math.log(ob["mean"] / oa["mean"]), zb["mean"] - za["mean"],
+                      1.0 / (za["stderr"] ** 2 + zb["stderr"] ** 2)))
+    if len(pairs) < 2:
+        return "(no overlap in both: no fit)"
+    sxx = sum(w * x * x for x, _, w in pairs)
+    slope = sum(w * x * y for x, y, w in pairs) / sxx
+    raw = sum(w * y * y for _, y, w in pairs) / len(pairs)
+    left = sum(w * (y - slope * x) ** 2 for x, y, w in pairs) / (len(pairs) - 1)
+    return (f"Touching Z, B - A = s ln(overlap B / overlap A) over {len(pairs)} points: s = {slope:.3f} ± "
+            f"{1.0 / math.sqrt(sxx):.3f}; chi^2 per degree of freedom of the differences {raw:.2f} as they are, "
+            f"{left:.2f} with the slope taken out.")
+
+
 def kind(summary):
     stiffness = float(summary["physics"]["contact_stiffness"])
     return "far" if stiffness < 2e6 else "mid" if stiffness < 3.5e7 else "near"
@@ -74,6 +102,9 @@ def main():
     parser.add_argument("--markdown", action="store_true", help="tables in Markdown")
     parser.add_argument("--per-point", action="store_true",
                         help="also a Markdown table of every matched point: k_n, Z, Z within h_min, eta_s, seconds")
+    parser.add_argument("--overlap", type=float, metavar="TARGET",
+                        help="also a Markdown table of every matched point: k_n, the mean overlap over the averaging "
+                             "against the rule's TARGET (of d_s), and Z, in A and B")
     parser.add_argument("--export-a", metavar="FILE.json",
                         help="also write what the comparison reads of A, per point (the data a committed table "
                              "is redrawn from)")
@@ -130,6 +161,21 @@ def main():
                   f"{float(sa['physics']['contact_stiffness']):.2g}, {float(sb['physics']['contact_stiffness']):.2g} | "
                   f"{cell('coordination', 'Z', '.3f')} | {cell('coordination', 'Z_within_gap_min', '.3f')} | "
                   f"{cell('rheology', 'eta_s', '.4g')} | {sa['run']['wall_seconds']:.0f}, {sb['run']['wall_seconds']:.0f} |")
+    if args.overlap:
+        print(f"\n| mu | phi | k_n held: A, B | mean overlap / {args.overlap:g} d_s: A, B | Z: A, B |")
+        print("|---:|---:|---|---|---|")
+        for key in common:
+            sa, sb = a[key][1], b[key][1]
+            point = dict(key)
+
+            def ratio(s):
+                q = s.get(OVERLAP[0], {}).get(OVERLAP[1])
+                return "-" if q is None else f"{q['mean'] / args.overlap:.2f} ± {q['stderr'] / args.overlap:.2f}"
+            print(f"| {point['forces.contact.friction']:g} | {point['volume_fraction']:g} | "
+                  f"{float(sa['physics']['contact_stiffness']):.2g}, {float(sb['physics']['contact_stiffness']):.2g} | "
+                  f"{ratio(sa)}, {ratio(sb)} | "
+                  f"{sa['coordination']['Z']['mean']:.3f}, {sb['coordination']['Z']['mean']:.3f} |")
+        print("\n" + overlap_fit(a, b, common))
     totals = {k: [0, 0.0, 0.0, 0, 0] for k in KINDS}
     for key in common:
         sa, sb = a[key][1], b[key][1]
