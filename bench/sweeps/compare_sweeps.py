@@ -33,6 +33,8 @@ def summary_extract(summary):
     """What this script reads of a summary: the quantities, k_n, the run's wall time and steps."""
     extract = {"physics": {"contact_stiffness": float(summary["physics"]["contact_stiffness"])},
                "run": {"wall_seconds": summary["run"]["wall_seconds"], "steps": summary["run"]["steps"]}}
+    if summary["run"].get("status", "complete") != "complete":
+        extract["run"]["status"] = summary["run"]["status"]
     for section, name in QUANTITIES + [OVERLAP]:
         value = summary.get(section, {}).get(name)
         if value is not None:
@@ -41,8 +43,9 @@ def summary_extract(summary):
 
 
 def load(source):
-    """{point key: (set, summary)} of the complete points of a results folder, or of a file that
-    --export wrote."""
+    """{point key: (set, summary)} of the complete points (and those their rule stopped: their
+    summaries hold the run's cost and no means) of a results folder, or of a file that --export
+    wrote."""
     if str(source).endswith(".json"):
         return {tuple(sorted((k, v) for k, v in point["set"].items())): (point["set"], point["summary"])
                 for point in json.loads(Path(source).read_text())["points"]}
@@ -51,7 +54,9 @@ def load(source):
     points = {}
     for point in index["points"]:
         path = folder / point["summary"]
-        if point.get("status") != "complete" or not path.is_file():
+        # A point its stiffness rule stopped (off_target: stop) measured nothing, but its cost counts.
+        status = str(point.get("status"))
+        if not (status == "complete" or status.startswith("stopped:")) or not path.is_file():
             continue
         key = tuple(sorted((k, v) for k, v in point["set"].items() if not k.startswith("integrator.")))
         points[key] = (point["set"], yaml.safe_load(path.read_text()))
@@ -71,6 +76,8 @@ def overlap_fit(a, b, common):
     pairs = []
     for key in common:
         sa, sb = a[key][1], b[key][1]
+        if "coordination" not in sa or "coordination" not in sb:
+            continue
         oa, ob = sa.get(OVERLAP[0], {}).get(OVERLAP[1]), sb.get(OVERLAP[0], {}).get(OVERLAP[1])
         if oa is None or ob is None:
             continue
@@ -152,6 +159,8 @@ def main():
         print("|---:|---:|---|---|---|---|---|")
         for key in common:
             sa, sb = a[key][1], b[key][1]
+            if "coordination" not in sa or "coordination" not in sb:
+                continue  # stopped by its rule: nothing measured
             point = dict(key)
 
             def cell(section, name, form):
@@ -166,6 +175,8 @@ def main():
         print("|---:|---:|---|---|---|")
         for key in common:
             sa, sb = a[key][1], b[key][1]
+            if "coordination" not in sa or "coordination" not in sb:
+                continue  # stopped by its rule: nothing measured
             point = dict(key)
 
             def ratio(s):
