@@ -142,9 +142,11 @@ def main():
             compared += 1
             z = difference(qa, qb)
             beyond += abs(z) > 2
-            if abs(z) >= abs(worst[0]):
+            if abs(z) > abs(worst[0]):
                 worst = (z, f"{dict(key)}: {qa['mean']:.4g} +- {qa['stderr']:.2g} -> "
                             f"{qb['mean']:.4g} +- {qb['stderr']:.2g}")
+        if compared and not worst[1]:
+            worst = (0.0, "none: every point's mean is the same in both")
         rows.append((".".join(q), compared, beyond, worst))
     if args.markdown:
         print("| quantity | points compared | beyond 2 sigma | largest difference (sigma) | at |")
