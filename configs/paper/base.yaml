@@ -22,7 +22,9 @@ forces:
   contact:
     friction: 0.5
     stiffness: auto
-    auto_stiffness: {overlap: 1.0e-4, initial: 1.0e6, smallest: 1.0e5, largest: 3.0e8}
+    # A point whose rule ends the warm-up at a bound with the overlap off its target is left out
+    # of every fit: it stops there (status `stopped: why`) instead of averaging what no figure uses.
+    auto_stiffness: {overlap: 1.0e-4, initial: 1.0e6, smallest: 1.0e5, largest: 3.0e8, off_target: stop}
     # The paper's contact is the Hookean spring alone; the lubrication acting in overlap is its
     # only dashpot (docs/physics.md, "restitution": a critical dashpot on every pair changed
     # nothing beyond the errors at mu = 1e-4, phi 0.63, k_n = 1e7).
