@@ -57,7 +57,7 @@ constexpr const char* usage_text =
     "  graph      export a stored contact network of a finished run, or print its analyses\n"
     "  fit        fit one of the paper's relations (Eqs. 1-4) to a CSV file; YAML out (docs/fits.md)\n"
     "  sweep      run a grid of scenes from a base scene, one HDF5 file per point and an index;\n"
-    "             points already complete are skipped (docs/sweeps.md)\n";
+    "             points already complete (or stopped by their own scene) are skipped (docs/sweeps.md)\n";
 
 std::string default_output_path(const Scene& scene, const std::string& command_line_output) {
   if (!command_line_output.empty()) return command_line_output;
