@@ -2,7 +2,7 @@
 """Two runs of (some of) the same sweep points, point by point: the cost and the numbers.
 
     bench/sweeps/compare_sweeps.py A B [--kinds-from a|b] [--markdown] [--per-point] [--overlap TARGET]
-                                   [--export-a F] [--export-b F]
+                                   [--ignore KEY] [--export-a F] [--export-b F]
 
 A and B: a sweep's results folder (its index.yaml), a folder of summaries with an index.yaml
 (docs/reproduction/data/paper-small), or a .json that --export wrote of one. Points are matched by what they set (friction, volume
@@ -42,12 +42,12 @@ def summary_extract(summary):
     return extract
 
 
-def load(source):
+def load(source, ignored=()):
     """{point key: (set, summary)} of the complete points (and those their rule stopped: their
     summaries hold the run's cost and no means) of a results folder, or of a file that --export
     wrote."""
     if str(source).endswith(".json"):
-        return {tuple(sorted((k, v) for k, v in point["set"].items())): (point["set"], point["summary"])
+        return {tuple(sorted((k, v) for k, v in point["set"].items() if k not in ignored)): (point["set"], point["summary"])
                 for point in json.loads(Path(source).read_text())["points"]}
     folder = Path(source)
     index = yaml.safe_load((folder / "index.yaml").read_text())
@@ -58,7 +58,8 @@ def load(source):
         status = str(point.get("status"))
         if not (status == "complete" or status.startswith("stopped:")) or not path.is_file():
             continue
-        key = tuple(sorted((k, v) for k, v in point["set"].items() if not k.startswith("integrator.")))
+        key = tuple(sorted((k, v) for k, v in point["set"].items()
+                           if not k.startswith("integrator.") and k not in ignored))
         points[key] = (point["set"], yaml.safe_load(path.read_text()))
     return points
 
@@ -109,6 +110,9 @@ def main():
     parser.add_argument("--markdown", action="store_true", help="tables in Markdown")
     parser.add_argument("--per-point", action="store_true",
                         help="also a Markdown table of every matched point: k_n, Z, Z within h_min, eta_s, seconds")
+    parser.add_argument("--ignore", action="append", default=[], metavar="KEY",
+                        help="a key the points are not matched by (e.g. forces.contact.stiffness, set per point "
+                             "in one set and by the rule in the other); repeatable")
     parser.add_argument("--overlap", type=float, metavar="TARGET",
                         help="also a Markdown table of every matched point: k_n, the mean overlap over the averaging "
                              "against the rule's TARGET (of d_s), and Z, in A and B")
@@ -117,7 +121,7 @@ def main():
                              "is redrawn from)")
     parser.add_argument("--export-b", metavar="FILE.json", help="the same of B")
     args = parser.parse_args()
-    a, b = load(args.a), load(args.b)
+    a, b = load(args.a, args.ignore), load(args.b, args.ignore)
     for path, points in ((args.export_a, a), (args.export_b, b)):
         if not path:
             continue
