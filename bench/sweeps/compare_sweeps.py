@@ -69,17 +69,34 @@ def difference(qa, qb):
     return (qb["mean"] - qa["mean"]) / math.hypot(qa["stderr"], qb["stderr"])
 
 
+def overlap_of(summary):
+    """The mean overlap over the averaging ({mean, stderr}, of d_s), or None."""
+    return summary.get(OVERLAP[0], {}).get(OVERLAP[1])
+
+
+def measured(a, b, common):
+    """(point, A's summary, B's) of the common points both measured (a point its rule stopped
+    measured nothing)."""
+    for key in common:
+        sa, sb = a[key][1], b[key][1]
+        if "coordination" in sa and "coordination" in sb:
+            yield dict(key), sa, sb
+
+
+def point_cells(point, sa, sb):
+    """A per-point table row's first cells: mu, phi and the k_n each set held."""
+    return (f"| {point['forces.contact.friction']:g} | {point['volume_fraction']:g} | "
+            f"{float(sa['physics']['contact_stiffness']):.2g}, {float(sb['physics']['contact_stiffness']):.2g} | ")
+
+
 def overlap_fit(a, b, common):
     """Touching Z's difference B - A against the difference in ln(mean overlap over the
     averaging): the weighted least-squares slope through the origin, and the chi^2 per degree of
     freedom of the differences before and after the slope is taken out (1: the errors explain
     what is left)."""
     pairs = []
-    for key in common:
-        sa, sb = a[key][1], b[key][1]
-        if "coordination" not in sa or "coordination" not in sb:
-            continue
-        oa, ob = sa.get(OVERLAP[0], {}).get(OVERLAP[1]), sb.get(OVERLAP[0], {}).get(OVERLAP[1])
+    for _, sa, sb in measured(a, b, common):
+        oa, ob = overlap_of(sa), overlap_of(sb)
         if oa is None or ob is None:
             continue
         za, zb = sa["coordination"]["Z"], sb["coordination"]["Z"]
@@ -163,34 +180,21 @@ def main():
     if args.per_point:
         print("\n| mu | phi | k_n held: A, B | Z | Z within h_min | eta_s | s: A, B |")
         print("|---:|---:|---|---|---|---|---|")
-        for key in common:
-            sa, sb = a[key][1], b[key][1]
-            if "coordination" not in sa or "coordination" not in sb:
-                continue  # stopped by its rule: nothing measured
-            point = dict(key)
-
+        for point, sa, sb in measured(a, b, common):
             def cell(section, name, form):
                 qa, qb = sa[section][name], sb[section][name]
                 return f"{qa['mean']:{form}} -> {qb['mean']:{form}} ({difference(qa, qb):+.1f})"
-            print(f"| {point['forces.contact.friction']:g} | {point['volume_fraction']:g} | "
-                  f"{float(sa['physics']['contact_stiffness']):.2g}, {float(sb['physics']['contact_stiffness']):.2g} | "
+            print(point_cells(point, sa, sb) +
                   f"{cell('coordination', 'Z', '.3f')} | {cell('coordination', 'Z_within_gap_min', '.3f')} | "
                   f"{cell('rheology', 'eta_s', '.4g')} | {sa['run']['wall_seconds']:.0f}, {sb['run']['wall_seconds']:.0f} |")
     if args.overlap:
         print(f"\n| mu | phi | k_n held: A, B | mean overlap / {args.overlap:g} d_s: A, B | Z: A, B |")
         print("|---:|---:|---|---|---|")
-        for key in common:
-            sa, sb = a[key][1], b[key][1]
-            if "coordination" not in sa or "coordination" not in sb:
-                continue  # stopped by its rule: nothing measured
-            point = dict(key)
-
-            def ratio(s):
-                q = s.get(OVERLAP[0], {}).get(OVERLAP[1])
+        for point, sa, sb in measured(a, b, common):
+            def ratio(summary):
+                q = overlap_of(summary)
                 return "-" if q is None else f"{q['mean'] / args.overlap:.2f} ± {q['stderr'] / args.overlap:.2f}"
-            print(f"| {point['forces.contact.friction']:g} | {point['volume_fraction']:g} | "
-                  f"{float(sa['physics']['contact_stiffness']):.2g}, {float(sb['physics']['contact_stiffness']):.2g} | "
-                  f"{ratio(sa)}, {ratio(sb)} | "
+            print(point_cells(point, sa, sb) + f"{ratio(sa)}, {ratio(sb)} | "
                   f"{sa['coordination']['Z']['mean']:.3f}, {sb['coordination']['Z']['mean']:.3f} |")
         print("\n" + overlap_fit(a, b, common))
     totals = {k: [0, 0.0, 0.0, 0, 0] for k in KINDS}
