@@ -197,10 +197,9 @@ def read_sweeps(indexes, problems):
             status = str(entry.get("status"))
             if status.startswith("stopped:"):
                 # Ended by its stiffness rule (off_target: stop) at the warm-up's end: nothing averaged,
-                # but named among the points left out, with its k_n, as one that ran on would be.
+                # but named among the points left out, with its k_n, as one that ran on would be (its
+                # summary's rule says jammed or at its bound, as read_point reads it).
                 point = read_point(folder, entry) | {"index": index, "entry": entry, "stopped": status}
-                point["jammed"] = point["jammed"] or "the state is jammed" in status
-                point["stiffness_at_bound"] = point["stiffness_at_bound"] or "at its bound" in status
                 if not (point["jammed"] or point["stiffness_at_bound"]):
                     problems.add(f"{index}: {entry.get('name')} is {status!r}; left out")
                     continue
